@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(mrta VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Learning multi-robot task allocation with deep reinforcement learning")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MRTA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRTA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MRTA_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(MRTA_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(box2d REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -pedantic)
+if(MRTA_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(MRTA_SANITIZE)
+  # Both sanitizers abort on the first report so CI cannot pass over one.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# One library with every module; each folder owns its sources (see docs/architecture.md).
+# Globs keep "add a file" a one-step change; CONFIGURE_DEPENDS re-globs on every build.
+set(MRTA_MODULES env solvers agents learners)
+set(MRTA_SOURCES)
+foreach(module IN LISTS MRTA_MODULES)
+  file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${module}/*.cpp)
+  list(APPEND MRTA_SOURCES ${module_sources})
+endforeach()
+add_library(mrta_core STATIC ${MRTA_SOURCES})
+target_include_directories(mrta_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mrta_core PUBLIC Eigen3::Eigen NLopt::nlopt box2d::box2d
+                      nlohmann_json::nlohmann_json Threads::Threads)
+
+file(GLOB MRTA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+add_executable(mrta ${MRTA_CLI_SOURCES})
+target_link_libraries(mrta PRIVATE mrta_core CLI11::CLI11)
+
+if(MRTA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MRTA_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,63 @@
+#include "env/distance.hpp"
+
+#include <cmath>
+
+#include "env/error.hpp"
+
+namespace mrta {
+
+Metric parse_metric(std::string_view name) {
+  if (name == "euclidean") return Metric::euclidean;
+  if (name == "tsplib") return Metric::tsplib;
+  throw Error("unknown distance '" + std::string(name) + "' (known: euclidean, tsplib)");
+}
+
+namespace {
+// TSPLIB's GEO: coordinates are DDD.MM (degrees and minutes), converted with PI = 3.141592.
+double geo_radians(double x) {
+  constexpr double pi = 3.141592;
+  const double degrees = std::trunc(x);
+  const double minutes = x - degrees;
+  return pi * (degrees + 5.0 * minutes / 3.0) / 180.0;
+}
+}  // namespace
+
+double tsplib_distance(EdgeWeightType type, double xi, double yi, double xj, double yj) {
+  const double dx = xi - xj, dy = yi - yj;
+  switch (type) {
+    case EdgeWeightType::euc_2d: return std::floor(std::sqrt(dx * dx + dy * dy) + 0.5);
+    case EdgeWeightType::ceil_2d: return std::ceil(std::sqrt(dx * dx + dy * dy));
+    case EdgeWeightType::att: {
+      const double r = std::sqrt((dx * dx + dy * dy) / 10.0);
+      const double t = std::floor(r + 0.5);
+      return t < r ? t + 1.0 : t;
+    }
+    case EdgeWeightType::geo: {
+      constexpr double earth_radius = 6378.388;
+      const double lat_i = geo_radians(xi), lon_i = geo_radians(yi);
+      const double lat_j = geo_radians(xj), lon_j = geo_radians(yj);
+      const double q1 = std::cos(lon_i - lon_j);
+      const double q2 = std::cos(lat_i - lat_j);
+      const double q3 = std::cos(lat_i + lat_j);
+      // TSPLIB truncates (int)(...) + 1; identical points give 0 instead, as a
+      // distance to oneself must.
+      if (xi == xj && yi == yj) return 0.0;
+      return std::trunc(earth_radius * std::acos(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3)) + 1.0);
+    }
+  }
+  return 0.0;
+}
+
+DistanceMatrix::DistanceMatrix(const Points& points, Metric metric, EdgeWeightType type)
+    : n_(static_cast<int>(points.rows())), d_(static_cast<std::size_t>(n_) * n_, 0.0) {
+  for (int i = 0; i < n_; ++i)
+    for (int j = i + 1; j < n_; ++j) {
+      const double d = metric == Metric::euclidean
+                           ? (points.row(i) - points.row(j)).norm()
+                           : tsplib_distance(type, points(i, 0), points(i, 1), points(j, 0), points(j, 1));
+      d_[static_cast<std::size_t>(i) * n_ + j] = d;
+      d_[static_cast<std::size_t>(j) * n_ + i] = d;
+    }
+}
+
+}  // namespace mrta

@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every tests/<module>/test_*.cpp joins one test binary; CTest sees each TEST separately.
+file(GLOB_RECURSE MRTA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+add_executable(mrta_tests ${MRTA_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
+target_include_directories(mrta_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mrta_tests PRIVATE mrta_core GTest::gtest GTest::gtest_main)
+# Where the TSPLIB instances live; tests that need them skip when absent. MRTA_DATA overrides.
+get_filename_component(MRTA_DEFAULT_DATA ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+target_compile_definitions(mrta_tests PRIVATE
+  MRTA_DEFAULT_DATA="${MRTA_DEFAULT_DATA}"
+  MRTA_CLI_PATH="$<TARGET_FILE:mrta>")
+add_dependencies(mrta_tests mrta)
+gtest_discover_tests(mrta_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,50 @@
+#include "test_support.hpp"
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace mrta::test {
+
+std::filesystem::path data_dir() {
+  if (const char* env = std::getenv("MRTA_DATA"); env && *env) return env;
+  return MRTA_DEFAULT_DATA;
+}
+
+std::filesystem::path tsplib_file(const std::string& file) {
+  auto path = data_dir() / "tsplib" / file;
+  return std::filesystem::exists(path) ? path : std::filesystem::path{};
+}
+
+std::filesystem::path scratch_dir(const std::string& tag) {
+  auto dir = std::filesystem::temp_directory_path() / ("mrta-test-" + std::to_string(::getpid()) + "-" + tag);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+CliResult run_cli(const std::string& args) {
+  static int counter = 0;
+  const auto dir = scratch_dir("cli-" + std::to_string(counter++));
+  const auto out = dir / "stdout", err = dir / "stderr";
+  const std::string command = std::string("'") + MRTA_CLI_PATH + "' " + args + " >'" + out.string() + "' 2>'" +
+                              err.string() + "' </dev/null";
+  const int status = std::system(command.c_str());
+  CliResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  result.out = slurp(out);
+  result.err = slurp(err);
+  std::filesystem::remove_all(dir);
+  return result;
+}
+
+}  // namespace mrta::test
