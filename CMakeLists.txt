@@ -19,9 +19,15 @@ find_package(NLopt REQUIRED)
 find_package(box2d REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -pedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict inside libstdc++ for ordinary std::string
+  # concatenation at -O2 (GCC bug 105329, fixed in 13): a false positive.
+  add_compile_options(-Wno-restrict)
+endif()
 if(MRTA_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -44,9 +50,13 @@ target_include_directories(mrta_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mrta_core PUBLIC Eigen3::Eigen NLopt::nlopt box2d::box2d
                       nlohmann_json::nlohmann_json Threads::Threads)
 
+# The subcommands live in a library of their own so tests can call them without a process.
 file(GLOB MRTA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
-add_executable(mrta ${MRTA_CLI_SOURCES})
-target_link_libraries(mrta PRIVATE mrta_core CLI11::CLI11)
+list(REMOVE_ITEM MRTA_CLI_SOURCES ${PROJECT_SOURCE_DIR}/cli/main.cpp)
+add_library(mrta_cli STATIC ${MRTA_CLI_SOURCES})
+target_link_libraries(mrta_cli PUBLIC mrta_core CLI11::CLI11 fmt::fmt)
+add_executable(mrta ${PROJECT_SOURCE_DIR}/cli/main.cpp)
+target_link_libraries(mrta PRIVATE mrta_cli)
 
 if(MRTA_BUILD_TESTS)
   enable_testing()

@@ -1,1 +1,29 @@
-int main() { return 0; }
+// mrta: multi-robot task allocation. `mrta --help` lists the subcommands.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "env/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"mrta: learning multi-robot task allocation (allocate waypoints to robots, plan their tours)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "mrta 0.1.0");
+  mrta::cli::add_generate(app);
+  mrta::cli::add_solve(app);
+  mrta::cli::add_list(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with exit code 0; every real parse error is bad input: 2.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  } catch (const mrta::Error& e) {
+    std::cerr << "mrta: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mrta: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

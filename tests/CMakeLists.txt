@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE MRTA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 add_executable(mrta_tests ${MRTA_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
 target_include_directories(mrta_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrta_tests PRIVATE mrta_core GTest::gtest GTest::gtest_main)
+target_link_libraries(mrta_tests PRIVATE mrta_cli GTest::gtest GTest::gtest_main)
 # Where the TSPLIB instances live; tests that need them skip when absent. MRTA_DATA overrides.
 get_filename_component(MRTA_DEFAULT_DATA ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 target_compile_definitions(mrta_tests PRIVATE

@@ -1,0 +1,43 @@
+// `mrta generate --random N --seed S [--clustered C [--spread X]] --out FILE.json`
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "env/error.hpp"
+#include "env/generators.hpp"
+#include "env/loaders.hpp"
+
+namespace mrta::cli {
+
+namespace {
+struct GenerateArgs {
+  int waypoints = 0;
+  std::uint64_t seed = 0;
+  int clusters = 0;
+  double spread = ClusteredDef{}.spread;
+  std::string out;
+};
+}  // namespace
+
+void add_generate(CLI::App& app) {
+  auto args = std::make_shared<GenerateArgs>();
+  auto* cmd = app.add_subcommand("generate", "Write a seeded random instance as JSON");
+  cmd->add_option("--random", args->waypoints, "Number of waypoints N (uniform on [0,1)^2, NumPy-exact)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "Seed of the generator")->capture_default_str();
+  auto* clustered = cmd->add_option("--clustered", args->clusters, "Draw N points from this many Gaussian blobs instead")
+                        ->check(CLI::PositiveNumber);
+  cmd->add_option("--spread", args->spread, "Blob standard deviation per axis (with --clustered)")
+      ->needs(clustered)
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Output file (.json)")->required();
+  cmd->callback([args] {
+    const Instance instance = args->clusters > 0
+                                  ? clustered_instance(args->waypoints, args->seed, {args->clusters, args->spread})
+                                  : uniform_instance(args->waypoints, args->seed);
+    save_json(instance, args->out);
+    std::cout << "wrote " << args->out << " (" << instance.name << ", " << instance.size() << " waypoints)\n";
+  });
+}
+
+}  // namespace mrta::cli

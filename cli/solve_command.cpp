@@ -1,0 +1,171 @@
+// `mrta solve (--instance FILE | --random N --seed S) --robots K [--allocator NAME]
+//   [--planner NAME] [--objective sum|max] [--min-per-robot M] [--depot INDEX | --starts FILE]
+//   [--open] [--distance euclidean|tsplib] [--json] [--plot FILE.svg]`
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/route_map.hpp"
+#include "env/atomic_file.hpp"
+#include "env/error.hpp"
+#include "env/generators.hpp"
+#include "env/loaders.hpp"
+#include "solvers/allocator.hpp"
+#include "solvers/solve.hpp"
+
+namespace mrta::cli {
+
+namespace {
+
+struct SolveArgs {
+  std::string instance_file;
+  int random = 0;
+  int clusters = 0;
+  std::uint64_t seed = 0;
+  int robots = 3;
+  std::string allocator = "kmeans";
+  std::string planner = std::string(default_planner);
+  std::string objective = "sum";
+  int min_per_robot = ProblemDef{}.min_per_robot;
+  int depot = -1;
+  std::string starts_file;
+  bool open = false;
+  std::string distance = "euclidean";
+  int ils_iterations = PlannerOptions{}.ils_iterations;
+  double ils_seconds = PlannerOptions{}.ils_seconds;
+  bool json = false;
+  std::string plot;
+};
+
+Instance load_or_generate(const SolveArgs& args) {
+  Instance instance = !args.instance_file.empty() ? load_instance(args.instance_file)
+                      : args.clusters > 0        ? clustered_instance(args.random, args.seed, {args.clusters})
+                                                 : uniform_instance(args.random, args.seed);
+  if (!args.starts_file.empty()) instance.starts = load_starts(args.starts_file);
+  return instance;
+}
+
+ProblemDef problem_of(const SolveArgs& args, const Instance& instance) {
+  ProblemDef problem;
+  problem.robots = args.robots;
+  problem.objective = parse_objective(args.objective);
+  problem.min_per_robot = args.min_per_robot;
+  problem.open = args.open;
+  if (args.depot >= 0) {
+    if (instance.starts.rows() > 0)
+      throw Error(instance.name + ": --depot cannot be combined with start positions (from --starts or the instance's \"starts\")");
+    problem.depot = DepotKind::shared;
+    problem.depot_index = args.depot;
+  } else if (instance.starts.rows() > 0) {
+    problem.depot = DepotKind::starts;
+  }
+  return problem;
+}
+
+std::string depot_name(const ProblemDef& problem) {
+  switch (problem.depot) {
+    case DepotKind::none: return "none";
+    case DepotKind::shared: return std::to_string(problem.depot_index);
+    case DepotKind::starts: return "starts";
+  }
+  return "none";
+}
+
+nlohmann::json to_json(const Instance& instance, const SolveDef& def, const SolveArgs& args, const Solution& s) {
+  nlohmann::json routes = nlohmann::json::array(), sizes = nlohmann::json::array();
+  for (const auto& route : s.plan.routes) {
+    routes.push_back(route);
+    sizes.push_back(route.size());
+  }
+  return {{"instance", instance.name},
+          {"waypoints", instance.size()},
+          {"robots", def.problem.robots},
+          {"objective", std::string(to_string(def.problem.objective))},
+          {"allocator", def.allocator},
+          {"planner", def.planner},
+          {"distance", args.distance},
+          {"depot", depot_name(def.problem)},
+          {"open", def.problem.open},
+          {"min_per_robot", def.problem.min_per_robot},
+          {"seed", def.seed},
+          {"cost", s.plan.cost},
+          {"routes", routes},
+          {"route_lengths", s.plan.route_lengths},
+          {"route_sizes", sizes},
+          {"degenerate", s.plan.degenerate},
+          {"seconds", s.seconds}};
+}
+
+void print_summary(const Instance& instance, const SolveDef& def, const Solution& s) {
+  std::cout << fmt::format("{}: {} waypoints, {} robots, {} + {}: cost {:.2f} ({} objective) in {:.3f} ms\n",
+                           instance.name, instance.size(), def.problem.robots, def.allocator, def.planner,
+                           s.plan.cost, to_string(def.problem.objective), s.seconds * 1e3);
+  for (std::size_t k = 0; k < s.plan.routes.size(); ++k)
+    std::cout << fmt::format("  robot {}: {:4} waypoints, length {:.2f}\n", k, s.plan.routes[k].size(),
+                             s.plan.route_lengths[k]);
+  if (s.plan.degenerate)
+    std::cout << fmt::format("  degenerate: a robot has fewer than {} waypoints\n", def.problem.min_per_robot);
+}
+
+}  // namespace
+
+void add_solve(CLI::App& app) {
+  auto args = std::make_shared<SolveArgs>();
+  auto* cmd = app.add_subcommand("solve", "Allocate an instance's waypoints to robots and plan each robot's tour");
+  auto* instance = cmd->add_option("--instance", args->instance_file, "Instance file: .tsp (TSPLIB), .json or .csv");
+  auto* random = cmd->add_option("--random", args->random, "Solve a seeded uniform instance of N waypoints instead")
+                     ->check(CLI::PositiveNumber);
+  instance->excludes(random);
+  cmd->add_option("--clustered", args->clusters, "With --random: draw from this many Gaussian blobs")
+      ->needs(random)
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "Seeds the generator and every random choice of allocator and planner")
+      ->capture_default_str();
+  cmd->add_option("--robots,-k", args->robots, "Number of robots K")->capture_default_str();
+  cmd->add_option("--allocator", args->allocator, "Allocator (see `mrta allocators`)")->capture_default_str();
+  cmd->add_option("--planner", args->planner, "TSP planner (see `mrta planners`)")->capture_default_str();
+  cmd->add_option("--objective", args->objective, "sum (total length) or max (makespan)")->capture_default_str();
+  cmd->add_option("--min-per-robot", args->min_per_robot, "Fewer waypoints than this on a robot is degenerate")
+      ->capture_default_str();
+  auto* depot = cmd->add_option("--depot", args->depot, "Shared depot: 0-based waypoint index every robot leaves from")
+                    ->check(CLI::NonNegativeNumber);
+  auto* starts = cmd->add_option("--starts", args->starts_file, "Per-robot start positions: JSON [[x,y],...] or CSV");
+  depot->excludes(starts);
+  cmd->add_flag("--open", args->open, "End each tour at its last waypoint instead of returning");
+  cmd->add_option("--distance", args->distance, "euclidean (real distances) or tsplib (the file's rounding)")
+      ->capture_default_str();
+  cmd->add_option("--ils-iterations", args->ils_iterations, "ils planner: kicks per tour")->capture_default_str();
+  cmd->add_option("--ils-seconds", args->ils_seconds, "ils planner: time budget per tour, 0 = none")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print the plan as one JSON object");
+  cmd->add_option("--plot", args->plot, "Write an SVG route map to this file");
+
+  cmd->callback([args] {
+    if (args->instance_file.empty() && args->random == 0)
+      throw Error("solve: give --instance FILE or --random N");
+    const Instance instance = load_or_generate(*args);
+    SolveDef def;
+    def.allocator = args->allocator;
+    def.planner = args->planner;
+    def.planner_options.ils_iterations = args->ils_iterations;
+    def.planner_options.ils_seconds = args->ils_seconds;
+    def.problem = problem_of(*args, instance);
+    def.metric = parse_metric(args->distance);
+    def.seed = args->seed;
+    const Solution solution = solve(instance, def);
+
+    if (!args->plot.empty()) {
+      const std::string title = fmt::format("{}: {} + {}, K={}, {} {:.2f}", instance.name, def.allocator, def.planner,
+                                            def.problem.robots, to_string(def.problem.objective), solution.plan.cost);
+      write_file_atomically(args->plot, route_map_svg(instance, def.problem, solution.plan, title));
+    }
+    if (args->json)
+      std::cout << to_json(instance, def, *args, solution).dump() << "\n";
+    else
+      print_summary(instance, def, solution);
+  });
+}
+
+}  // namespace mrta::cli

@@ -1,0 +1,84 @@
+#include "solvers/allocator.hpp"
+
+#include <functional>
+#include <limits>
+#include <map>
+
+#include "env/error.hpp"
+#include "solvers/kmeans_allocator.hpp"
+#include "solvers/random_allocator.hpp"
+
+namespace mrta {
+
+namespace {
+using Factory = std::function<std::unique_ptr<Allocator>()>;
+const std::map<std::string, Factory, std::less<>>& registry() {
+  static const std::map<std::string, Factory, std::less<>> factories = {
+      {"kmeans", [] { return std::make_unique<KMeansAllocator>(); }},
+      {"random", [] { return std::make_unique<RandomAllocator>(); }},
+  };
+  return factories;
+}
+}  // namespace
+
+std::unique_ptr<Allocator> make_allocator(std::string_view name) {
+  const auto& factories = registry();
+  if (auto it = factories.find(name); it != factories.end()) return it->second();
+  std::string known;
+  for (const auto& [key, _] : factories) known += (known.empty() ? "" : ", ") + key;
+  throw Error("unknown allocator '" + std::string(name) + "' (known: " + known + ")");
+}
+
+std::vector<std::string> allocator_names() {
+  std::vector<std::string> names;
+  for (const auto& [key, _] : registry()) names.push_back(key);
+  return names;
+}
+
+void enforce_min_per_robot(const Points& points, const ProblemDef& problem, std::vector<int>& labels) {
+  const int k = problem.robots, need = problem.min_per_robot;
+  int allocatable_count = 0;
+  for (int label : labels) allocatable_count += label >= 0;
+  if (static_cast<long long>(k) * need > allocatable_count)
+    throw Error("min_per_robot " + std::to_string(need) + " needs " + std::to_string(static_cast<long long>(k) * need) +
+                " allocatable waypoints for " + std::to_string(k) + " robots, the instance has " +
+                std::to_string(allocatable_count));
+
+  std::vector<int> counts(k, 0);
+  for (int label : labels)
+    if (label >= 0) ++counts[label];
+  auto centroid = [&](int robot) {
+    Eigen::RowVector2d sum = Eigen::RowVector2d::Zero();
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (labels[i] == robot) sum += points.row(i);
+    return Eigen::RowVector2d(sum / std::max(1, counts[robot]));
+  };
+
+  for (int robot = 0; robot < k; ++robot) {
+    while (counts[robot] < need) {
+      const bool empty = counts[robot] == 0;
+      const Eigen::RowVector2d target = centroid(robot);
+      std::vector<Eigen::RowVector2d> donor_centroids(k);
+      for (int r = 0; r < k; ++r)
+        if (empty && counts[r] > need) donor_centroids[r] = centroid(r);
+      int best = -1;
+      double best_score = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < labels.size(); ++i) {
+        const int donor = labels[i];
+        if (donor < 0 || donor == robot || counts[donor] <= need) continue;
+        // Empty: take the donor's worst-fitting waypoint; otherwise the one nearest our centroid.
+        const double score = empty ? (points.row(i) - donor_centroids[donor]).squaredNorm()
+                                   : -(points.row(i) - target).squaredNorm();
+        if (score > best_score) {
+          best_score = score;
+          best = static_cast<int>(i);
+        }
+      }
+      --counts[labels[best]];
+      labels[best] = robot;
+      ++counts[robot];
+    }
+  }
+}
+
+}  // namespace mrta

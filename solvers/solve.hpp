@@ -1,0 +1,40 @@
+// One allocate-and-plan of an instance: the allocator shares the waypoints out
+// on unit-square coordinates, then each robot's tour is planned and scored in
+// the instance's own units. This is `mrta solve`, and what benchmarks time.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "env/distance.hpp"
+#include "env/instance.hpp"
+#include "env/problem.hpp"
+#include "env/routing.hpp"
+#include "solvers/planner.hpp"
+
+namespace mrta {
+
+struct SolveDef {
+  std::string allocator = "kmeans";
+  std::string planner = std::string(default_planner);
+  PlannerOptions planner_options;
+  ProblemDef problem;
+  Metric metric = Metric::euclidean;  // tsplib: the instance's EDGE_WEIGHT_TYPE rounding
+  std::uint64_t seed = 0;             // seeds the allocator and the planner
+};
+
+struct Solution {
+  std::vector<int> labels;  // per waypoint: its robot (-1 for a shared depot)
+  Plan plan;                // routes, route_lengths and cost in instance units
+  double seconds = 0.0;     // wall time of allocation + planning (not loading)
+};
+
+// The distances a plan is scored with: waypoints, then the instance's starts
+// when the depot kind is `starts`.
+DistanceMatrix plan_distances(const Instance& instance, const ProblemDef& problem, Metric metric);
+
+// Validates the instance and problem (mrta::Error naming instance.name), then solves.
+Solution solve(const Instance& instance, const SolveDef& def);
+
+}  // namespace mrta
