@@ -25,10 +25,11 @@ KnnGraph knn_graph(const Points& points, int kappa, EdgeWeighting weighting) {
   std::vector<std::pair<int, int>> edges;
   std::vector<double> lengths;
   edges.reserve(static_cast<std::size_t>(n) * std::max(k, 0));
-  std::vector<int> order(n);
+  std::vector<int> order;
   std::vector<double> dist(n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) dist[j] = (points.row(i) - points.row(j)).squaredNorm();
+    order.resize(n);
     std::iota(order.begin(), order.end(), 0);
     std::erase(order, i);
     std::partial_sort(order.begin(), order.begin() + k, order.end(),

@@ -1,0 +1,196 @@
+// The environment checker: shapes, seed determinism of reset and step, thread
+// independence, and clear errors for malformed actions.
+#include <gtest/gtest.h>
+
+#include "env/error.hpp"
+#include "env/generators.hpp"
+#include "env/rng.hpp"
+#include "env/task_allocation_env.hpp"
+
+namespace mrta {
+
+namespace {
+EnvDef small_def(int threads = 1) {
+  EnvDef def;
+  def.batch = 6;
+  def.waypoints = 20;
+  def.threads = threads;
+  return def;
+}
+
+Labels random_labels(int m, int n, int k, std::uint64_t seed) {
+  Pcg64 rng(seed);
+  Labels labels(m, n);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) labels(i, j) = static_cast<int>(rng.below(static_cast<std::uint64_t>(k)));
+  return labels;
+}
+
+Batch random_probabilities(int m, int n, int k, std::uint64_t seed) {
+  Pcg64 rng(seed);
+  Batch p(m, n, k);
+  for (Eigen::Index r = 0; r < p.data.rows(); ++r) {
+    for (int c = 0; c < k; ++c) p.data(r, c) = rng.uniform() + 0.1;
+    p.data.row(r) /= p.data.row(r).sum();
+  }
+  return p;
+}
+}  // namespace
+
+TEST(TaskAllocationEnv, ResetGivesShapedUnitSquareObservation) {
+  TaskAllocationEnv env(small_def());
+  const Observation& obs = env.reset(3);
+  EXPECT_EQ(obs.waypoints.m, 6);
+  EXPECT_EQ(obs.waypoints.n, 20);
+  EXPECT_EQ(obs.waypoints.c, 2);
+  EXPECT_EQ(obs.waypoints.data.rows(), 120);
+  EXPECT_GE(obs.waypoints.data.minCoeff(), 0.0);
+  EXPECT_LE(obs.waypoints.data.maxCoeff(), 1.0);
+  EXPECT_EQ(obs.info.names.size(), 6u);
+  EXPECT_EQ(obs.info.seed, 3u);
+}
+
+TEST(TaskAllocationEnv, ResetDrawsNumpyExactInstances) {
+  // Instance m of reset(seed) is rows m·N..m·N+N-1 of default_rng(seed).random((M·N, 2)), normalised.
+  TaskAllocationEnv env(small_def());
+  const Observation& obs = env.reset(1234);
+  Pcg64 rng(1234);
+  const Points all = uniform_points(6 * 20, rng);
+  for (int m = 0; m < 6; ++m) {
+    const Points raw = all.middleRows(m * 20, 20);
+    const Points unit = Normalisation::fit(raw).apply(raw);
+    EXPECT_TRUE(obs.waypoints.instance(m).isApprox(unit)) << "instance " << m;
+    EXPECT_DOUBLE_EQ(obs.info.scales[m], Normalisation::fit(raw).scale);
+  }
+}
+
+TEST(TaskAllocationEnv, SameSeedSameEpisode) {
+  TaskAllocationEnv a(small_def()), b(small_def());
+  EXPECT_EQ(a.reset(11).waypoints.data, b.reset(11).waypoints.data);
+  EXPECT_NE(a.reset(11).waypoints.data, b.reset(12).waypoints.data);
+  a.reset(11);
+  b.reset(11);
+  const Labels labels = random_labels(6, 20, 3, 4);
+  const Batch probabilities = random_probabilities(6, 20, 3, 5);
+  const StepResult ra = a.step(labels, &probabilities), rb = b.step(labels, &probabilities);
+  for (int m = 0; m < 6; ++m) {
+    EXPECT_EQ(ra.r0(m), rb.r0(m));
+    EXPECT_EQ(ra.rc(m), rb.rc(m));
+    EXPECT_EQ(ra.plans[m].routes, rb.plans[m].routes);
+  }
+}
+
+TEST(TaskAllocationEnv, ResultsIdenticalOnOneOrManyThreads) {
+  for (const std::string planner : {"two-opt", "ils"}) {
+    EnvDef one = small_def(1), many = small_def(4);
+    one.planner = many.planner = planner;
+    one.planner_options.ils_iterations = many.planner_options.ils_iterations = 50;
+    TaskAllocationEnv a(one), b(many);
+    a.reset(5);
+    b.reset(5);
+    const Labels labels = random_labels(6, 20, 3, 6);
+    for (int step = 0; step < 3; ++step) {
+      const StepResult ra = a.step(labels), rb = b.step(labels);
+      for (int m = 0; m < 6; ++m) {
+        EXPECT_EQ(ra.r0(m), rb.r0(m)) << planner;
+        EXPECT_EQ(ra.plans[m].routes, rb.plans[m].routes) << planner;
+      }
+    }
+  }
+}
+
+TEST(TaskAllocationEnv, StepReturnsEveryRewardPartPerInstance) {
+  TaskAllocationEnv env(small_def());
+  env.reset(2);
+  Labels labels = random_labels(6, 20, 3, 7);
+  labels.row(0).setZero();  // instance 0: robots 1 and 2 get nothing
+  const StepResult& r = env.step(labels);
+  ASSERT_EQ(r.plans.size(), 6u);
+  for (int m = 0; m < 6; ++m) {
+    EXPECT_TRUE(r.terminated[m]);
+    EXPECT_EQ(r.plans[m].routes.size(), 3u);
+    EXPECT_GT(r.r0(m), 0.0);
+    EXPECT_TRUE(std::isfinite(r.rc(m)));
+    double sum = 0;
+    for (double length : r.plans[m].route_lengths) sum += length;
+    EXPECT_NEAR(r.r0(m), sum, 1e-12);
+  }
+  EXPECT_TRUE(r.degenerate(0));
+  // One-hot Rc of the all-zero instance: nothing cut, maximally non-orthogonal.
+  EXPECT_DOUBLE_EQ(r.mincut[0].cut, -1.0);
+}
+
+TEST(TaskAllocationEnv, FixedInstancesKeepTheirScaleAndDepot) {
+  Instance a = uniform_instance(15, 1), b = uniform_instance(15, 2);
+  a.waypoints *= 100.0;
+  EnvDef def;
+  def.problem.depot = DepotKind::shared;
+  def.problem.depot_index = 0;
+  TaskAllocationEnv env(def, {a, b});
+  EXPECT_EQ(env.batch(), 2);
+  EXPECT_EQ(env.waypoints(), 15);
+  const Observation& obs = env.reset(0);
+  EXPECT_DOUBLE_EQ(obs.info.scales[0], Normalisation::fit(a.waypoints).scale);
+  EXPECT_NEAR(obs.info.scales[0], 100.0 * Normalisation::fit(a.waypoints / 100.0).scale, 1e-9);
+  EXPECT_EQ(env.allocatable_rows().size(), 14u);
+  Labels labels = random_labels(2, 15, 3, 1);
+  labels(0, 0) = -7;  // the depot's label is ignored
+  const StepResult& r = env.step(labels);
+  for (int k = 0; k < 3; ++k)
+    for (int node : r.plans[0].routes[k]) EXPECT_NE(node, 0);
+}
+
+TEST(TaskAllocationEnv, RejectsMalformedActions) {
+  TaskAllocationEnv env(small_def());
+  EXPECT_THROW(env.step(random_labels(6, 20, 3, 1)), Error);  // before reset
+  env.reset(0);
+  EXPECT_THROW(env.step(random_labels(5, 20, 3, 1)), Error);
+  EXPECT_THROW(env.step(random_labels(6, 19, 3, 1)), Error);
+  Labels labels = random_labels(6, 20, 3, 1);
+  labels(2, 5) = 3;
+  try {
+    env.step(labels);
+    FAIL() << "label 3 accepted with K = 3";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("instance 2"), std::string::npos) << e.what();
+  }
+  labels(2, 5) = 0;
+  const Batch wrong_k = random_probabilities(6, 20, 4, 2);
+  EXPECT_THROW(env.step(labels, &wrong_k), Error);
+  Batch nan = random_probabilities(6, 20, 3, 2);
+  nan.data(3, 1) = std::nan("");
+  EXPECT_THROW(env.step(labels, &nan), Error);
+}
+
+TEST(TaskAllocationEnv, RejectsBadConfiguration) {
+  EnvDef def = small_def();
+  def.problem.robots = 0;
+  EXPECT_THROW(TaskAllocationEnv{def}, Error);
+  def = small_def();
+  def.problem.robots = 21;
+  EXPECT_THROW(TaskAllocationEnv{def}, Error);
+  def = small_def();
+  def.planner = "concorde";
+  EXPECT_THROW(TaskAllocationEnv{def}, Error);
+  def = small_def();
+  def.kappa = 0;
+  EXPECT_THROW(TaskAllocationEnv{def}, Error);
+  EXPECT_THROW(TaskAllocationEnv(small_def(), {uniform_instance(10, 1), uniform_instance(11, 1)}), Error);
+  EXPECT_THROW(TaskAllocationEnv(small_def(), {}), Error);
+}
+
+TEST(TaskAllocationEnv, StartsDepotUsesDocks) {
+  EnvDef def = small_def();
+  def.problem.depot = DepotKind::starts;
+  def.starts = Points(3, 2);
+  def.starts << 0.0, 0.0, 1.0, 0.0, 0.5, 1.0;
+  TaskAllocationEnv env(def);
+  env.reset(1);
+  EXPECT_EQ(env.distances(0).size(), 23);
+  const StepResult& r = env.step(random_labels(6, 20, 3, 3));
+  EXPECT_GT(r.r0(0), 0.0);
+  def.starts = Points(2, 2);
+  EXPECT_THROW(TaskAllocationEnv{def}, Error);
+}
+
+}  // namespace mrta

@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "env/error.hpp"
+#include "env/generators.hpp"
+#include "solvers/allocator.hpp"
+#include "solvers/kmeans_allocator.hpp"
+
+namespace mrta {
+
+namespace {
+std::vector<int> counts_of(const std::vector<int>& labels, int k) {
+  std::vector<int> counts(k, 0);
+  for (int label : labels)
+    if (label >= 0) ++counts[label];
+  return counts;
+}
+}  // namespace
+
+TEST(Allocators, EveryRegisteredAllocatorGivesValidSeededLabels) {
+  for (const auto& name : allocator_names()) {
+    auto allocator = make_allocator(name);
+    EXPECT_EQ(allocator->name(), name);
+    for (std::uint64_t seed = 0; seed < 5; ++seed) {
+      const Points p = uniform_instance(40, seed).waypoints;
+      ProblemDef problem;
+      problem.robots = 4;
+      problem.min_per_robot = 3;
+      const auto labels = allocator->allocate(p, problem, seed);
+      ASSERT_EQ(labels.size(), 40u);
+      const auto counts = counts_of(labels, 4);
+      EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 3) << name;
+      EXPECT_EQ(labels, make_allocator(name)->allocate(p, problem, seed)) << name << " is not seeded";
+    }
+  }
+}
+
+TEST(Allocators, SharedDepotIsNotAllocated) {
+  for (const auto& name : allocator_names()) {
+    ProblemDef problem;
+    problem.depot = DepotKind::shared;
+    problem.depot_index = 7;
+    const auto labels = make_allocator(name)->allocate(uniform_instance(20, 1).waypoints, problem, 1);
+    EXPECT_EQ(labels[7], -1) << name;
+    for (int i = 0; i < 20; ++i)
+      if (i != 7) {
+        EXPECT_GE(labels[i], 0) << name;
+      }
+  }
+}
+
+TEST(Allocators, UnknownNameListsKnownOnes) {
+  try {
+    make_allocator("dbscan");
+    FAIL();
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("dbscan"), std::string::npos);
+    EXPECT_NE(message.find("kmeans"), std::string::npos);
+    EXPECT_NE(message.find("random"), std::string::npos);
+  }
+}
+
+TEST(KMeans, RecoversWellSeparatedBlobs) {
+  const Instance blobs = clustered_instance(90, 3, {3, 0.01});
+  const auto labels = kmeans(blobs.waypoints, 3, 1);
+  // Points of one blob share a label: check that near pairs agree.
+  int disagreements = 0;
+  for (int i = 0; i < 90; ++i)
+    for (int j = i + 1; j < 90; ++j)
+      if ((blobs.waypoints.row(i) - blobs.waypoints.row(j)).norm() < 0.02 && labels[i] != labels[j]) ++disagreements;
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_EQ(counts_of(labels, 3).size(), 3u);
+}
+
+TEST(KMeans, DuplicatePointsAndMinPerRobotAreHandled) {
+  Points p(6, 2);
+  p << 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5;  // all identical
+  ProblemDef problem;
+  problem.robots = 3;
+  problem.min_per_robot = 2;
+  const auto labels = make_allocator("kmeans")->allocate(p, problem, 0);
+  EXPECT_EQ(counts_of(labels, 3), (std::vector<int>{2, 2, 2}));
+}
+
+TEST(EnforceMinPerRobot, FillsShortRobotsAndRejectsTheImpossible) {
+  const Points p = uniform_instance(10, 4).waypoints;
+  ProblemDef problem;
+  problem.robots = 3;
+  problem.min_per_robot = 3;
+  std::vector<int> labels(10, 0);
+  enforce_min_per_robot(p, problem, labels);
+  const auto counts = counts_of(labels, 3);
+  EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 3);
+  problem.min_per_robot = 4;  // 12 > 10
+  EXPECT_THROW(enforce_min_per_robot(p, problem, labels), Error);
+}
+
+TEST(RandomAllocator, UsesEveryRobotRoughlyEvenly) {
+  ProblemDef problem;
+  problem.robots = 4;
+  const auto labels = make_allocator("random")->allocate(uniform_instance(4000, 1).waypoints, problem, 9);
+  for (int count : counts_of(labels, 4)) EXPECT_NEAR(count, 1000, 120);
+}
+
+}  // namespace mrta
