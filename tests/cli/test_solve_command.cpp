@@ -1,0 +1,165 @@
+// `mrta solve` and `mrta generate` end to end: JSON output, plots, and exit
+// code 2 with a clear message for every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace mrta {
+
+namespace {
+using test::run_cli;
+
+void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void expect_bad_input(const std::string& args, const std::string& message_part) {
+  const auto r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\nstderr: " << r.err;
+  EXPECT_NE(r.err.find(message_part), std::string::npos) << args << "\nstderr: " << r.err;
+}
+}  // namespace
+
+TEST(SolveCommand, JsonHasThePlanInInputIndices) {
+  const auto r = run_cli("solve --random 30 --seed 4 --robots 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* field : {"instance", "robots", "objective", "cost", "routes", "route_lengths", "seconds"})
+    EXPECT_TRUE(j.contains(field)) << field;
+  EXPECT_EQ(j["robots"], 3);
+  EXPECT_EQ(j["objective"], "sum");
+  std::vector<int> seen(30, 0);
+  double total = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (int node : j["routes"][k]) ++seen.at(node);
+    total += j["route_lengths"][k].get<double>();
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 30);
+  EXPECT_NEAR(j["cost"].get<double>(), total, 1e-9);
+}
+
+TEST(SolveCommand, SameSeedSameOutput) {
+  for (const std::string allocator : {"kmeans", "random"}) {
+    const auto a = nlohmann::json::parse(run_cli("solve --random 40 --seed 9 --robots 4 --planner ils --json --allocator " + allocator).out);
+    const auto b = nlohmann::json::parse(run_cli("solve --random 40 --seed 9 --robots 4 --planner ils --json --allocator " + allocator).out);
+    EXPECT_EQ(a["routes"], b["routes"]) << allocator;
+    EXPECT_EQ(a["cost"], b["cost"]) << allocator;
+  }
+}
+
+TEST(SolveCommand, MaxObjectiveIsTheLongestRoute) {
+  const auto j = nlohmann::json::parse(run_cli("solve --random 40 --seed 2 --robots 3 --objective max --json").out);
+  double longest = 0;
+  for (const auto& length : j["route_lengths"]) longest = std::max(longest, length.get<double>());
+  EXPECT_DOUBLE_EQ(j["cost"].get<double>(), longest);
+}
+
+TEST(SolveCommand, GeneratedFileSolvesLikeTheRandomInstance) {
+  const auto dir = test::scratch_dir("generate");
+  const auto file = dir / "u.json";
+  ASSERT_EQ(run_cli("generate --random 25 --seed 3 --out '" + file.string() + "'").exit_code, 0);
+  const auto from_file = nlohmann::json::parse(run_cli("solve --instance '" + file.string() + "' --robots 3 --json").out);
+  const auto direct = nlohmann::json::parse(run_cli("solve --random 25 --seed 0 --robots 3 --json").out);
+  const auto same_seed = nlohmann::json::parse(run_cli("solve --random 25 --seed 3 --robots 3 --json").out);
+  EXPECT_NE(from_file["cost"], direct["cost"]);  // a different instance...
+  // ...and the same instance: generated waypoints round-trip exactly through JSON.
+  const auto refile = nlohmann::json::parse(
+      run_cli("solve --instance '" + file.string() + "' --robots 3 --seed 3 --json").out);
+  EXPECT_EQ(refile["cost"], same_seed["cost"]);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SolveCommand, SharedDepotAndStartsAreNeverListedInRoutes) {
+  const auto dir = test::scratch_dir("depots");
+  const auto starts = dir / "starts.json";
+  write(starts, "[[0, 0], [1, 0], [0.5, 1]]");
+  const auto shared = nlohmann::json::parse(run_cli("solve --random 30 --seed 1 --robots 3 --depot 5 --json").out);
+  EXPECT_EQ(shared["depot"], "5");
+  for (const auto& route : shared["routes"])
+    for (int node : route) EXPECT_NE(node, 5);
+  const auto docked = run_cli("solve --random 30 --seed 1 --robots 3 --json --open --starts '" + starts.string() + "'");
+  ASSERT_EQ(docked.exit_code, 0) << docked.err;
+  const auto j = nlohmann::json::parse(docked.out);
+  EXPECT_EQ(j["depot"], "starts");
+  int listed = 0;
+  for (const auto& route : j["routes"]) listed += static_cast<int>(route.size());
+  EXPECT_EQ(listed, 30);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SolveCommand, TsplibInstanceWithItsOwnRounding) {
+  MRTA_REQUIRE_TSPLIB(path, "kroA100.tsp");
+  const auto real = nlohmann::json::parse(run_cli("solve --instance '" + path.string() + "' --robots 3 --json").out);
+  const auto rounded = nlohmann::json::parse(
+      run_cli("solve --instance '" + path.string() + "' --robots 3 --distance tsplib --json").out);
+  EXPECT_EQ(real["instance"], "kroA100");
+  for (const auto& length : rounded["route_lengths"]) {
+    const double l = length.get<double>();
+    EXPECT_EQ(l, std::round(l)) << "TSPLIB EUC_2D lengths are sums of integers";
+  }
+  // Rounding each leg moves the total by at most half a unit a leg.
+  EXPECT_NEAR(real["cost"].get<double>(), rounded["cost"].get<double>(), 50.0);
+}
+
+TEST(SolveCommand, PlotWritesAnSvgRouteMap) {
+  const auto dir = test::scratch_dir("plot");
+  const auto svg = dir / "map.svg";
+  const auto r = run_cli("solve --random 20 --seed 1 --robots 2 --plot '" + svg.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = slurp(svg);
+  EXPECT_EQ(text.rfind("<svg", 0), 0u);
+  EXPECT_NE(text.find("stroke-dasharray"), std::string::npos);  // tours are dashed
+  EXPECT_NE(text.find("robot 1: "), std::string::npos);          // the legend names each robot's length
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n') > 20, true);
+  // A failing run leaves the earlier map alone.
+  EXPECT_EQ(run_cli("solve --random 2 --robots 3 --plot '" + svg.string() + "'").exit_code, 2);
+  EXPECT_EQ(slurp(svg), text);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SolveCommand, BadInputExitsTwoWithAClearMessage) {
+  const auto dir = test::scratch_dir("bad");
+  const auto bad_tsp = dir / "bad.tsp";
+  write(bad_tsp, "NAME: bad\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1\n3 2 2\nEOF\n");
+  const auto nan_json = dir / "nan.json";
+  write(nan_json, R"({"name": "n", "waypoints": [[0, 0], [1, "x"]]})");
+  const auto empty = dir / "empty.csv";
+  write(empty, "");
+  const auto starts = dir / "starts.json";
+  write(starts, "[[0, 0], [1, 1]]");
+
+  expect_bad_input("solve --instance '" + bad_tsp.string() + "' --robots 2", "bad.tsp line 7");
+  expect_bad_input("solve --instance '" + nan_json.string() + "' --robots 2", "nan.json");
+  expect_bad_input("solve --instance '" + empty.string() + "' --robots 2", "empty.csv");
+  expect_bad_input("solve --instance '" + (dir / "missing.tsp").string() + "' --robots 2", "missing.tsp");
+  expect_bad_input("solve --random 10 --robots 0", "at least 1");
+  expect_bad_input("solve --random 2 --robots 3", "fewer than the 3 robots");
+  expect_bad_input("solve --random 10 --robots 3 --allocator magic", "unknown allocator 'magic'");
+  expect_bad_input("solve --random 10 --robots 3 --planner concorde", "unknown planner");
+  expect_bad_input("solve --random 10 --robots 3 --objective mean", "unknown objective");
+  expect_bad_input("solve --random 10 --robots 3 --distance manhattan", "unknown distance");
+  expect_bad_input("solve --random 10 --robots 3 --depot 10", "depot index 10");
+  expect_bad_input("solve --random 10 --robots 3 --starts '" + starts.string() + "'", "2 start positions given for 3 robots");
+  expect_bad_input("solve --random 10 --robots 3 --min-per-robot 4", "min_per_robot 4");
+  expect_bad_input("solve --robots 3", "--instance FILE or --random N");
+  expect_bad_input("solve --random 10 --robots three", "robots");
+  expect_bad_input("frobnicate", "subcommand");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  for (const std::string sub : {"", "solve", "generate", "planners", "allocators"}) {
+    const auto r = run_cli(sub + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;
+  }
+  EXPECT_NE(run_cli("planners").out.find("two-opt  (default)"), std::string::npos);
+}
+
+}  // namespace mrta
