@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "env/instance.hpp"
 
@@ -19,6 +20,10 @@ Instance load_instance(const std::filesystem::path& path);
 Instance load_tsplib(const std::filesystem::path& path);
 Instance load_json(const std::filesystem::path& path);
 Instance load_csv(const std::filesystem::path& path);
+
+// A TSPLIB .tour file (TYPE : TOUR, TOUR_SECTION ending in -1): the node
+// order as 0-based indices into the instance's waypoints, DIMENSION of them.
+std::vector<int> load_tsplib_tour(const std::filesystem::path& path);
 
 // Robot start positions for `--starts FILE`: a JSON list [[x, y], ...] (or an
 // object with "starts"), or CSV rows "x,y".
