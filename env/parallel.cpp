@@ -1,45 +1,73 @@
 #include "env/parallel.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
-#include <vector>
+#include <utility>
 
 namespace mrta {
 
-int worker_count(int items, int threads) {
+WorkerPool::WorkerPool(int threads) {
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, std::min(items, threads > 0 ? threads : hardware));
+  const int total = threads > 0 ? threads : hardware;
+  threads_.reserve(total - 1);
+  for (int w = 1; w < total; ++w) threads_.emplace_back([this, w] { loop(w); });
 }
 
-void parallel_for(int items, int threads, const std::function<void(int, int)>& fn) {
-  const int workers = worker_count(items, threads);
-  if (workers == 1) {
-    for (int i = 0; i < items; ++i) fn(i, 0);
-    return;
+WorkerPool::~WorkerPool() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
   }
-  std::atomic<int> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto work = [&](int worker) {
-    for (int i = next++; i < items; i = next++) {
-      try {
-        fn(i, worker);
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = items;  // stop handing out work
-      }
+  start_.notify_all();
+  threads_.clear();  // joins
+}
+
+void WorkerPool::drain(int worker) {
+  for (int item = next_++; item < items_; item = next_++) {
+    try {
+      call_(fn_, item, worker);
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (!failure_) failure_ = std::current_exception();
+      next_ = items_;  // hand out no more work
     }
-  };
-  std::vector<std::jthread> pool;
-  pool.reserve(workers - 1);
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-  pool.clear();  // joins
-  if (failure) std::rethrow_exception(failure);
+  }
+}
+
+void WorkerPool::loop(int worker) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock lock(mutex_);
+      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+    }
+    drain(worker);
+    std::lock_guard lock(mutex_);
+    if (--busy_ == 0) done_.notify_one();
+  }
+}
+
+void WorkerPool::run_erased(int items, Call call, void* fn) {
+  call_ = call;
+  fn_ = fn;
+  items_ = items;
+  next_ = 0;
+  failure_ = nullptr;
+  if (threads_.empty() || items <= 1) {
+    drain(0);
+  } else {
+    {
+      std::lock_guard lock(mutex_);
+      busy_ = static_cast<int>(threads_.size());
+      ++generation_;
+    }
+    start_.notify_all();
+    drain(0);
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return busy_ == 0; });
+  }
+  if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
 }  // namespace mrta

@@ -1,16 +1,19 @@
 #include "env/task_allocation_env.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "env/error.hpp"
 #include "env/generators.hpp"
-#include "env/parallel.hpp"
 #include "env/rng.hpp"
 
 namespace mrta {
 
-TaskAllocationEnv::TaskAllocationEnv(EnvDef def) : def_(std::move(def)) { check_def(); }
+TaskAllocationEnv::TaskAllocationEnv(EnvDef def) : def_(std::move(def)) {
+  check_def();
+  start_workers();
+}
 
 TaskAllocationEnv::TaskAllocationEnv(EnvDef def, std::vector<Instance> instances) : def_(std::move(def)) {
   if (instances.empty()) throw Error("TaskAllocationEnv: the fixed instance set is empty");
@@ -25,6 +28,7 @@ TaskAllocationEnv::TaskAllocationEnv(EnvDef def, std::vector<Instance> instances
   def_.batch = static_cast<int>(instances.size());
   def_.waypoints = instances.front().size();
   check_def();
+  start_workers();
   fixed_ = std::move(instances);
 }
 
@@ -35,6 +39,14 @@ void TaskAllocationEnv::check_def() const {
                                                                            : def_.problem.robots;
   validate(def_.problem, def_.waypoints, starts, "TaskAllocationEnv");
   make_planner(def_.planner, def_.planner_options);  // unknown names fail here, not at the first step
+}
+
+void TaskAllocationEnv::start_workers() {
+  // More workers than instances would only wait.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  pool_ = std::make_unique<WorkerPool>(std::min(def_.threads > 0 ? def_.threads : cores, def_.batch));
+  routers_.clear();
+  for (int w = 0; w < pool_->workers(); ++w) routers_.emplace_back(make_planner(def_.planner, def_.planner_options));
 }
 
 void TaskAllocationEnv::load(std::vector<Instance> instances) {
@@ -49,7 +61,7 @@ void TaskAllocationEnv::load(std::vector<Instance> instances) {
   for (int i = 0; i < n; ++i)
     if (!(def_.problem.depot == DepotKind::shared && i == def_.problem.depot_index)) allocatable_rows_.push_back(i);
 
-  parallel_for(m_count, def_.threads, [&](int m, int) {
+  pool_->run(m_count, [&](int m, int) {
     const Instance& instance = instances[m];
     const Normalisation norm = Normalisation::fit(instance.waypoints);
     const Points unit = norm.apply(instance.waypoints);
@@ -111,16 +123,13 @@ const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch*
     validate_labels(std::span<const int>(allocation.row(m).data(), n), def_.problem, n,
                     "TaskAllocationEnv instance " + std::to_string(m));
 
-  const int workers = worker_count(m_count, def_.threads);
-  while (static_cast<int>(routers_.size()) < workers)
-    routers_.emplace_back(make_planner(def_.planner, def_.planner_options));
   result_.plans.resize(m_count);
   result_.mincut.resize(m_count);
   result_.terminated.assign(m_count, true);
   assignment_scratch_.resize(m_count);
 
   const std::uint64_t step_seed = derive_seed(observation_.info.seed, steps_++);
-  parallel_for(m_count, def_.threads, [&](int m, int worker) {
+  pool_->run(m_count, [&](int m, int worker) {
     const std::span<const int> labels(allocation.row(m).data(), n);
     routers_[worker].route(distances_[m], labels, def_.problem, derive_seed(step_seed, m), result_.plans[m]);
 

@@ -19,6 +19,7 @@
 #include "env/instance.hpp"
 #include "env/knn_graph.hpp"
 #include "env/mincut.hpp"
+#include "env/parallel.hpp"
 #include "env/problem.hpp"
 #include "env/routing.hpp"
 #include "solvers/planner.hpp"
@@ -89,6 +90,7 @@ class TaskAllocationEnv {
 
  private:
   void check_def() const;
+  void start_workers();  // the pool and one Router per worker
   void load(std::vector<Instance> instances);  // normalises, builds distances and graphs
 
   EnvDef def_;
@@ -100,7 +102,8 @@ class TaskAllocationEnv {
   std::vector<DistanceMatrix> distances_;
   std::vector<KnnGraph> graphs_;
   std::vector<int> allocatable_rows_;
-  std::vector<Router> routers_;  // one per worker thread
+  std::unique_ptr<WorkerPool> pool_;  // behind a pointer: the env stays movable
+  std::vector<Router> routers_;       // one per worker thread
   StepResult result_;
   std::vector<Eigen::MatrixXd> assignment_scratch_;  // per instance, Rc's S
 };

@@ -204,6 +204,8 @@ struct RealFile {
   int n;
   double first_x, first_y, last_x, last_y;
 };
+// Names the case in test logs instead of gtest's byte dump.
+void PrintTo(const RealFile& file, std::ostream* os) { *os << file.file; }
 
 class TsplibRealFiles : public testing::TestWithParam<RealFile> {};
 
@@ -236,6 +238,7 @@ struct OptimalTour {
   const char* tour;
   double length;  // published optimum under the TSPLIB EUC_2D distance
 };
+void PrintTo(const OptimalTour& tour, std::ostream* os) { *os << tour.tour; }
 
 class TsplibTour : public testing::TestWithParam<OptimalTour> {};
 
