@@ -9,6 +9,7 @@ namespace mrta::cli {
 
 void add_generate(CLI::App& app);
 void add_solve(CLI::App& app);
-void add_list(CLI::App& app);  // `planners`, `allocators`
+void add_train(CLI::App& app);
+void add_list(CLI::App& app);  // `planners`, `allocators`, `agents`
 
 }  // namespace mrta::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "mrta 0.1.0");
   mrta::cli::add_generate(app);
   mrta::cli::add_solve(app);
+  mrta::cli::add_train(app);
   mrta::cli::add_list(app);
   try {
     app.parse(argc, argv);

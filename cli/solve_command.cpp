@@ -12,6 +12,7 @@
 #include "env/error.hpp"
 #include "env/generators.hpp"
 #include "env/loaders.hpp"
+#include "learners/agent_allocator.hpp"
 #include "solvers/allocator.hpp"
 #include "solvers/solve.hpp"
 
@@ -26,6 +27,8 @@ struct SolveArgs {
   std::uint64_t seed = 0;
   int robots = 3;
   std::string allocator = "kmeans";
+  std::string agent;
+  int samples = 0;
   std::string planner = std::string(default_planner);
   std::string objective = "sum";
   int min_per_robot = ProblemDef{}.min_per_robot;
@@ -125,6 +128,11 @@ void add_solve(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--robots,-k", args->robots, "Number of robots K")->capture_default_str();
   cmd->add_option("--allocator", args->allocator, "Allocator (see `mrta allocators`)")->capture_default_str();
+  auto* agent = cmd->add_option("--agent", args->agent,
+                                "Allocate with a trained agent: checkpoint file, training folder, or shipped model name");
+  cmd->add_option("--samples", args->samples, "Best of S candidate allocations: samples of the agent's policy, or reseeded baselines")
+      ->check(CLI::NonNegativeNumber);
+  cmd->get_option("--allocator")->excludes(agent);
   cmd->add_option("--planner", args->planner, "TSP planner (see `mrta planners`)")->capture_default_str();
   cmd->add_option("--objective", args->objective, "sum (total length) or max (makespan)")->capture_default_str();
   cmd->add_option("--min-per-robot", args->min_per_robot, "Fewer waypoints than this on a robot is degenerate")
@@ -154,7 +162,15 @@ void add_solve(CLI::App& app) {
     def.problem = problem_of(*args, instance);
     def.metric = parse_metric(args->distance);
     def.seed = args->seed;
-    const Solution solution = solve(instance, def);
+    def.samples = args->samples;
+    Solution solution;
+    if (!args->agent.empty()) {
+      AgentAllocator allocator(resolve_agent(args->agent, default_models_dir()));
+      def.allocator = args->agent;
+      solution = solve(instance, def, allocator);
+    } else {
+      solution = solve(instance, def);
+    }
 
     if (!args->plot.empty()) {
       const std::string title = fmt::format("{}: {} + {}, K={}, {} {:.2f}", instance.name, def.allocator, def.planner,

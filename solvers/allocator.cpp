@@ -5,6 +5,7 @@
 #include <map>
 
 #include "env/error.hpp"
+#include "env/rng.hpp"
 #include "solvers/kmeans_allocator.hpp"
 #include "solvers/random_allocator.hpp"
 
@@ -20,6 +21,13 @@ const std::map<std::string, Factory, std::less<>>& registry() {
   return factories;
 }
 }  // namespace
+
+std::vector<std::vector<int>> Allocator::candidates(const Points& points, const ProblemDef& problem,
+                                                   std::uint64_t seed, int count) {
+  std::vector<std::vector<int>> result;
+  for (int i = 0; i < count; ++i) result.push_back(allocate(points, problem, derive_seed(seed, static_cast<std::uint64_t>(i))));
+  return result;
+}
 
 std::unique_ptr<Allocator> make_allocator(std::string_view name) {
   const auto& factories = registry();

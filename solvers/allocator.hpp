@@ -23,6 +23,11 @@ class Allocator {
   // Returns N labels in [0, K); a shared depot's label is -1. `seed` drives
   // every random choice. The problem must already be validated.
   virtual std::vector<int> allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) = 0;
+
+  // `count` candidate allocations for best-of-S decoding. By default: allocate()
+  // with seeds derive_seed(seed, i); a learned policy samples from itself instead.
+  virtual std::vector<std::vector<int>> candidates(const Points& points, const ProblemDef& problem,
+                                                   std::uint64_t seed, int count);
 };
 
 // Registered: "random", "kmeans". Unknown name: mrta::Error listing the known ones.

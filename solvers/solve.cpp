@@ -16,17 +16,37 @@ DistanceMatrix plan_distances(const Instance& instance, const ProblemDef& proble
 }
 
 Solution solve(const Instance& instance, const SolveDef& def) {
+  auto allocator = make_allocator(def.allocator);
+  return solve(instance, def, *allocator);
+}
+
+Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator) {
   validate(instance, instance.name);
   validate(def.problem, instance.size(), static_cast<int>(instance.starts.rows()), instance.name);
-  auto allocator = make_allocator(def.allocator);
   Router router(make_planner(def.planner, def.planner_options));
   const DistanceMatrix dist = plan_distances(instance, def.problem, def.metric);
   const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
 
   Solution solution;
   const auto start = std::chrono::steady_clock::now();
-  solution.labels = allocator->allocate(unit, def.problem, def.seed);
-  router.route(dist, solution.labels, def.problem, def.seed, solution.plan);
+  if (def.samples > 1) {
+    Plan plan;
+    bool first = true;
+    for (auto& labels : allocator.candidates(unit, def.problem, def.seed, def.samples)) {
+      router.route(dist, labels, def.problem, def.seed, plan);
+      // A valid plan beats any degenerate one; among equals, the lower cost wins.
+      const bool better = first || (solution.plan.degenerate && !plan.degenerate) ||
+                          (plan.degenerate == solution.plan.degenerate && plan.cost < solution.plan.cost);
+      if (better) {
+        solution.plan = plan;
+        solution.labels = std::move(labels);
+        first = false;
+      }
+    }
+  } else {
+    solution.labels = allocator.allocate(unit, def.problem, def.seed);
+    router.route(dist, solution.labels, def.problem, def.seed, solution.plan);
+  }
   solution.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return solution;
 }

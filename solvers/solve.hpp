@@ -22,6 +22,7 @@ struct SolveDef {
   ProblemDef problem;
   Metric metric = Metric::euclidean;  // tsplib: the instance's EDGE_WEIGHT_TYPE rounding
   std::uint64_t seed = 0;             // seeds the allocator and the planner
+  int samples = 0;                    // > 1: best of this many candidate allocations (lowest cost, non-degenerate first)
 };
 
 struct Solution {
@@ -34,7 +35,11 @@ struct Solution {
 // when the depot kind is `starts`.
 DistanceMatrix plan_distances(const Instance& instance, const ProblemDef& problem, Metric metric);
 
-// Validates the instance and problem (mrta::Error naming instance.name), then solves.
+class Allocator;
+
+// Validates the instance and problem (mrta::Error naming instance.name), then
+// solves with the allocator registered as def.allocator, or with `allocator`.
 Solution solve(const Instance& instance, const SolveDef& def);
+Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator);
 
 }  // namespace mrta

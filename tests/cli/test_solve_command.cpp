@@ -154,7 +154,7 @@ TEST(SolveCommand, BadInputExitsTwoWithAClearMessage) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const std::string sub : {"", "solve", "generate", "planners", "allocators"}) {
+  for (const std::string sub : {"", "solve", "generate", "train", "planners", "allocators", "agents"}) {
     const auto r = run_cli(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;

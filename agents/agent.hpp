@@ -1,0 +1,81 @@
+// The agent contract: observations (M, N, F) -> allocation logits (M, N, K).
+//
+// Shapes travel with the data (Batch), so a per-waypoint network (any N) and a
+// network that looks at the whole instance fit the same interface. Logit
+// (m, n, k) scores giving waypoint n of instance m to robot k; softmax over k
+// is the policy. Observations are unit-square coordinates (F = 2: x, y).
+//
+// Use: logits = forward(obs); backward(dL/dlogits) adds dL/dθ to every
+// parameter's gradient; an optimiser reads parameters() and zero_grad()s.
+// Not thread-safe: an agent keeps its activations between forward and backward.
+// Agents are made by name (agents/registry.hpp); writing one: docs/adding-an-agent.md.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agents/options.hpp"
+#include "agents/parameter.hpp"
+#include "env/batch.hpp"
+
+namespace mrta {
+
+struct AgentDims {
+  int features = 2;  // F, channels per waypoint in the observation
+  int robots = 3;    // K, logits per waypoint
+};
+
+class Agent {
+ public:
+  Agent(std::string name, AgentDims dims, AgentOptions options);
+  virtual ~Agent() = default;
+  Agent(const Agent&) = delete;  // parameters() points into the agent's own layers
+  Agent& operator=(const Agent&) = delete;
+
+  const std::string& name() const { return name_; }
+  const AgentDims& dims() const { return dims_; }
+  const AgentOptions& options() const { return options_; }  // every option, defaults filled in
+
+  // obs: Batch(M, N, F) with any M, N >= 0 -> logits Batch(M, N, K), valid until
+  // the next forward. Keeps a copy of obs for backward. Buffers are reused: once
+  // warmed up for a shape, a call allocates nothing. obs.c != F: mrta::Error.
+  const Batch& forward(const Batch& obs);
+  // dlogits: Batch(M, N, K), dL/dlogits for the last forward. Adds dL/dθ to the
+  // gradients (call zero_grad() between steps). Shape mismatch, or no forward yet: mrta::Error.
+  void backward(const Batch& dlogits);
+
+  std::span<const ParamRef> parameters() { return params_; }
+  std::size_t parameter_count() const;  // scalars over all parameters
+  void zero_grad();
+
+  // Checkpoints (format: agents/checkpoint.hpp). save writes atomically. load
+  // replaces every parameter, or none: a file that is unreadable, not a
+  // checkpoint, for another agent, for other dims or with other shapes is an
+  // mrta::Error naming the file, and the agent is left unchanged.
+  void save(const std::filesystem::path& path) const;
+  void load(const std::filesystem::path& path);
+
+ protected:
+  // Called by forward/backward after the shapes are checked. logits is already
+  // Batch(obs.m, obs.n, K); obs is the agent's cached copy of the last input.
+  virtual void forward_impl(const Batch& obs, Batch& logits) = 0;
+  virtual void backward_impl(const Batch& obs, const Batch& dlogits) = 0;
+
+  // Constructors list their parameters once; names must be unique.
+  void add_parameters(std::vector<ParamRef> refs);
+
+ private:
+  std::string name_;
+  AgentDims dims_;
+  AgentOptions options_;
+  std::vector<ParamRef> params_;
+  Batch input_;   // last observation
+  Batch logits_;  // last output
+  bool has_forward_ = false;
+};
+
+}  // namespace mrta

@@ -1,0 +1,193 @@
+// Agent::save, Agent::load and load_agent: the format of agents/checkpoint.hpp.
+#include "agents/checkpoint.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string_view>
+#include <vector>
+
+#include "agents/registry.hpp"
+#include "env/atomic_file.hpp"
+#include "env/error.hpp"
+
+namespace mrta {
+
+namespace {
+
+constexpr std::string_view magic = "MRTAAGNT";
+constexpr std::uint32_t format_version = 1;
+constexpr std::size_t prefix_bytes = 8 + 4 + 8;  // magic, version, header length
+
+struct ParamShape {
+  std::string name;
+  Eigen::Index rows = 0, cols = 0;
+};
+
+struct Header {
+  std::string agent;
+  AgentDims dims;
+  AgentOptions options;
+  std::vector<ParamShape> params;
+};
+
+void put_le(std::string& out, std::uint64_t value, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+}
+
+std::uint64_t get_le(const char* in, int bytes) {
+  std::uint64_t value = 0;
+  for (int i = 0; i < bytes; ++i) value |= std::uint64_t{static_cast<unsigned char>(in[i])} << (8 * i);
+  return value;
+}
+
+// An open checkpoint: checked prefix and parsed header; the values are read on demand.
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::filesystem::path& path) : path_(path) {
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) fail("no such file");
+    if (std::filesystem::is_directory(path, error)) fail("is a folder, not a checkpoint");
+    in_.open(path, std::ios::binary);
+    const auto size = std::filesystem::file_size(path, error);
+    if (!in_ || error) fail("cannot read file");
+    size_ = size;
+    if (size_ == 0) fail("empty file, not an mrta agent checkpoint");
+    char prefix[prefix_bytes];
+    const std::size_t head = std::min<std::uint64_t>(size_, prefix_bytes);
+    if (!read(prefix, head)) fail("cannot read file");
+    if (std::string_view(prefix, std::min(head, magic.size())) != magic.substr(0, std::min(head, magic.size())))
+      fail("not an mrta agent checkpoint (no \"MRTAAGNT\" magic)");
+    if (head < prefix_bytes) fail("truncated: " + std::to_string(size_) + " bytes, shorter than the checkpoint prefix");
+    const auto version = get_le(prefix + 8, 4);
+    if (version != format_version)
+      fail("checkpoint format version " + std::to_string(version) + ", this build reads version " +
+           std::to_string(format_version));
+    const auto header_bytes = get_le(prefix + 12, 8);
+    if (header_bytes > size_ - prefix_bytes)
+      fail("truncated: header of " + std::to_string(header_bytes) + " bytes, file has " +
+           std::to_string(size_ - prefix_bytes) + " after the prefix");
+    std::string text(header_bytes, '\0');
+    if (!read(text.data(), header_bytes)) fail("cannot read the checkpoint header");
+    parse_header(text);
+    data_bytes_ = size_ - prefix_bytes - header_bytes;
+  }
+
+  const Header& header() const { return header_; }
+
+  [[noreturn]] void fail(const std::string& why) const { throw Error(path_.string() + ": " + why); }
+
+  // Checks the file against the agent, then reads every value before touching
+  // the agent, so a bad file leaves it unchanged.
+  void load_into(Agent& agent) {
+    if (header_.agent != agent.name())
+      fail("checkpoint holds agent '" + header_.agent + "', not '" + agent.name() + "'");
+    if (header_.dims.features != agent.dims().features || header_.dims.robots != agent.dims().robots)
+      fail("checkpoint is for features=" + std::to_string(header_.dims.features) +
+           ", robots=" + std::to_string(header_.dims.robots) + "; this agent has features=" +
+           std::to_string(agent.dims().features) + ", robots=" + std::to_string(agent.dims().robots));
+    const auto params = agent.parameters();
+    if (header_.params.size() != params.size())
+      fail("checkpoint has " + std::to_string(header_.params.size()) + " parameters, this agent " +
+           std::to_string(params.size()));
+    std::uint64_t values = 0;
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const ParamShape& file = header_.params[i];
+      const RowMatrix& mine = *params[i].value;
+      if (file.name != params[i].name)
+        fail("parameter " + std::to_string(i) + " is " + file.name + " in the checkpoint, " + params[i].name +
+             " in this agent");
+      if (file.rows != mine.rows() || file.cols != mine.cols())
+        fail("parameter " + file.name + " is " + dims(file.rows, file.cols) + " in the checkpoint, " +
+             dims(mine.rows(), mine.cols()) + " in this agent");
+      values += static_cast<std::uint64_t>(mine.size());
+    }
+    if (data_bytes_ != values * 8)
+      fail((data_bytes_ < values * 8 ? "truncated: " : "corrupt: ") + std::to_string(data_bytes_) +
+           " bytes of parameter values, expected " + std::to_string(values * 8));
+    std::vector<char> raw(data_bytes_);
+    if (!read(raw.data(), raw.size())) fail("cannot read the parameter values");
+    std::vector<double> decoded(values);
+    for (std::size_t j = 0; j < decoded.size(); ++j) decoded[j] = std::bit_cast<double>(get_le(&raw[8 * j], 8));
+    std::size_t offset = 0;
+    for (const ParamRef& p : params) {
+      for (Eigen::Index j = 0; j < p.value->size(); ++j)
+        if (!std::isfinite(decoded[offset + static_cast<std::size_t>(j)])) fail("parameter " + p.name + " is not finite");
+      offset += static_cast<std::size_t>(p.value->size());
+    }
+    offset = 0;
+    for (const ParamRef& p : params) {
+      std::memcpy(p.value->data(), decoded.data() + offset, sizeof(double) * static_cast<std::size_t>(p.value->size()));
+      offset += static_cast<std::size_t>(p.value->size());
+    }
+  }
+
+ private:
+  static std::string dims(Eigen::Index rows, Eigen::Index cols) {
+    return std::to_string(rows) + "×" + std::to_string(cols);
+  }
+
+  bool read(char* out, std::size_t bytes) {
+    return static_cast<bool>(in_.read(out, static_cast<std::streamsize>(bytes)));
+  }
+
+  void parse_header(const std::string& text) {
+    try {
+      const auto j = nlohmann::json::parse(text);
+      header_.agent = j.at("agent").get<std::string>();
+      header_.dims.features = j.at("features").get<int>();
+      header_.dims.robots = j.at("robots").get<int>();
+      header_.options = j.at("options").get<AgentOptions>();
+      for (const auto& p : j.at("parameters"))
+        header_.params.push_back({p.at("name").get<std::string>(), p.at("rows").get<Eigen::Index>(),
+                                  p.at("cols").get<Eigen::Index>()});
+    } catch (const nlohmann::json::exception& e) {
+      fail(std::string("bad checkpoint header: ") + e.what());
+    }
+  }
+
+  std::filesystem::path path_;
+  std::ifstream in_;
+  std::uint64_t size_ = 0;
+  std::uint64_t data_bytes_ = 0;
+  Header header_;
+};
+
+}  // namespace
+
+void Agent::save(const std::filesystem::path& path) const {
+  nlohmann::json header = {{"agent", name_}, {"features", dims_.features}, {"robots", dims_.robots},
+                           {"options", options_}, {"parameters", nlohmann::json::array()}};
+  for (const ParamRef& p : params_)
+    header["parameters"].push_back({{"name", p.name}, {"rows", p.value->rows()}, {"cols", p.value->cols()}});
+  const std::string text = header.dump();
+  std::string out(magic);
+  put_le(out, format_version, 4);
+  put_le(out, text.size(), 8);
+  out += text;
+  out.reserve(out.size() + 8 * parameter_count());
+  for (const ParamRef& p : params_)
+    for (Eigen::Index j = 0; j < p.value->size(); ++j) put_le(out, std::bit_cast<std::uint64_t>(p.value->data()[j]), 8);
+  write_file_atomically(path, out);
+}
+
+void Agent::load(const std::filesystem::path& path) { CheckpointReader(path).load_into(*this); }
+
+std::unique_ptr<Agent> load_agent(const std::filesystem::path& path) {
+  CheckpointReader reader(path);
+  std::unique_ptr<Agent> agent;
+  try {
+    const Header& h = reader.header();
+    agent = make_agent(h.agent, h.dims, h.options);
+  } catch (const Error& e) {
+    reader.fail(e.what());
+  }
+  reader.load_into(*agent);
+  return agent;
+}
+
+}  // namespace mrta

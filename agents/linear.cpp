@@ -1,0 +1,41 @@
+#include "agents/linear.hpp"
+
+#include <cmath>
+
+namespace mrta {
+
+Linear::Linear(int inputs, int outputs)
+    : weight(RowMatrix::Zero(inputs, outputs)),
+      bias(RowMatrix::Zero(1, outputs)),
+      weight_grad(RowMatrix::Zero(inputs, outputs)),
+      bias_grad(RowMatrix::Zero(1, outputs)) {}
+
+void Linear::init_he(Pcg64& rng) {
+  const double sd = std::sqrt(2.0 / static_cast<double>(inputs()));
+  for (Eigen::Index i = 0; i < weight.size(); ++i) weight.data()[i] = sd * rng.normal();
+  bias.setZero();
+}
+
+void Linear::init_xavier(Pcg64& rng) {
+  const double a = std::sqrt(6.0 / static_cast<double>(inputs() + outputs()));
+  for (Eigen::Index i = 0; i < weight.size(); ++i) weight.data()[i] = a * (2.0 * rng.uniform() - 1.0);
+  bias.setZero();
+}
+
+void Linear::forward(const RowMatrix& x, RowMatrix& y) const {
+  y.noalias() = x * weight;
+  y.rowwise() += bias.row(0);
+}
+
+void Linear::backward(const RowMatrix& dy, RowMatrix& dx) const { dx.noalias() = dy * weight.transpose(); }
+
+void Linear::gradient(const RowMatrix& x, const RowMatrix& dy) {
+  weight_grad.noalias() += x.transpose() * dy;
+  bias_grad += dy.colwise().sum();
+}
+
+std::vector<ParamRef> Linear::parameters(const std::string& prefix) {
+  return {{prefix + ".weight", &weight, &weight_grad}, {prefix + ".bias", &bias, &bias_grad}};
+}
+
+}  // namespace mrta

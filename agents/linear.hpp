@@ -1,0 +1,42 @@
+// Linear layer on a batch of rows: y = x·W + b.
+//   x: R×in, W: in×out, b: 1×out, y: R×out, for any row count R.
+// The mlpack split: forward (outputs), backward (gradient w.r.t. the input),
+// gradient (accumulates the parameter gradients).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "agents/parameter.hpp"
+#include "env/batch.hpp"
+#include "env/rng.hpp"
+
+namespace mrta {
+
+class Linear {
+ public:
+  Linear(int inputs, int outputs);  // zero weights and bias; call an init_* before use
+
+  // He (Kaiming) normal init, for a layer followed by ReLU: W ~ N(0, 2/in), b = 0.
+  void init_he(Pcg64& rng);
+  // Xavier (Glorot) uniform init, for a layer feeding softmax: W ~ U(±sqrt(6/(in+out))), b = 0.
+  void init_xavier(Pcg64& rng);
+
+  int inputs() const { return static_cast<int>(weight.rows()); }
+  int outputs() const { return static_cast<int>(weight.cols()); }
+
+  // y = x·W + b; `y` is resized (no allocation when its size is unchanged).
+  void forward(const RowMatrix& x, RowMatrix& y) const;
+  // dx = dy·Wᵀ: the loss gradient w.r.t. the input, given dy (R×out) w.r.t. the output.
+  void backward(const RowMatrix& dy, RowMatrix& dx) const;
+  // dW += xᵀ·dy, db += Σ_rows dy, for the input x the output gradient dy belongs to.
+  void gradient(const RowMatrix& x, const RowMatrix& dy);
+
+  // "<prefix>.weight" and "<prefix>.bias".
+  std::vector<ParamRef> parameters(const std::string& prefix);
+
+  RowMatrix weight, bias;            // in×out, 1×out
+  RowMatrix weight_grad, bias_grad;  // same shapes
+};
+
+}  // namespace mrta

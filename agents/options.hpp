@@ -1,0 +1,33 @@
+// Agent options: a string key=value map, as typed on a command line
+// (`hidden=128,layers=3`). Each agent documents its options (key, default,
+// description); make_agent fills in the defaults and rejects unknown keys.
+#pragma once
+
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace mrta {
+
+using AgentOptions = std::map<std::string, std::string>;
+
+struct OptionSpec {
+  std::string_view key;
+  std::string_view default_value;
+  std::string_view description;  // one line: meaning, units, valid range
+};
+
+// "key=value,key=value" -> map; "" -> {}. Spaces around keys and values are
+// trimmed. A missing '=', an empty key or a repeated key: mrta::Error naming it.
+AgentOptions parse_agent_options(std::string_view text);
+
+// `given` completed with the defaults of `specs`. A key not in `specs`:
+// mrta::Error naming the agent, the key and the known keys.
+AgentOptions resolve_options(std::string_view agent, std::span<const OptionSpec> specs, const AgentOptions& given);
+
+// options[key] as an integer in [min, max]. Missing, malformed ("12x", "") or
+// out of range: mrta::Error naming the agent, the key and the value.
+int int_option(std::string_view agent, const AgentOptions& options, std::string_view key, int min, int max);
+
+}  // namespace mrta

@@ -1,0 +1,53 @@
+// The agent registry. Agents are listed here rather than registering
+// themselves from static initialisers: the linker drops an object file of a
+// static library that nothing references, and with it such a registration.
+#include "agents/registry.hpp"
+
+#include <array>
+
+#include "env/error.hpp"
+
+namespace mrta {
+
+// One line per agent: X(spec) names the AgentSpec its own .cpp defines.
+#define MRTA_AGENTS(X) \
+  X(linear_agent)      \
+  X(mlp_agent)         \
+  X(moe_agent)
+
+#define MRTA_DECLARE_AGENT(spec) extern const AgentSpec spec;
+MRTA_AGENTS(MRTA_DECLARE_AGENT)
+
+namespace {
+
+#define MRTA_AGENT_ADDRESS(spec) &spec,
+const std::array registry{MRTA_AGENTS(MRTA_AGENT_ADDRESS)};
+
+}  // namespace
+
+const AgentSpec& agent_spec(std::string_view name) {
+  for (const AgentSpec* spec : registry)
+    if (spec->name == name) return *spec;
+  std::string known;
+  for (const AgentSpec* spec : registry) known += (known.empty() ? "" : ", ") + std::string(spec->name);
+  throw Error("unknown agent '" + std::string(name) + "' (known: " + known + ")");
+}
+
+std::vector<std::string> agent_names() {
+  std::vector<std::string> names;
+  for (const AgentSpec* spec : registry) names.emplace_back(spec->name);
+  return names;
+}
+
+std::unique_ptr<Agent> make_agent(std::string_view name, const AgentDims& dims, const AgentOptions& options,
+                                  std::uint64_t seed) {
+  const AgentSpec& spec = agent_spec(name);
+  // Bounded above too, so a mistyped (or crafted checkpoint) size cannot exhaust memory.
+  if (dims.features < 1 || dims.features > max_features || dims.robots < 1 || dims.robots > max_robots)
+    throw Error("agent '" + std::string(name) + "': needs features in [1, " + std::to_string(max_features) +
+                "] and robots in [1, " + std::to_string(max_robots) + "], got features=" +
+                std::to_string(dims.features) + ", robots=" + std::to_string(dims.robots));
+  return spec.make(dims, resolve_options(spec.name, spec.options, options), seed);
+}
+
+}  // namespace mrta

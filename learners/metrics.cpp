@@ -1,0 +1,75 @@
+#include "learners/metrics.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "env/error.hpp"
+
+namespace mrta {
+
+namespace {
+constexpr const char* header =
+    "step,mean_cost,degenerate_rate,mean_rc,loss,entropy,grad_norm,validation_cost,validation_degenerate_rate,"
+    "kmeans_cost,steps_per_second";
+constexpr int columns = 11;
+
+// Shortest text that reads back to the same double, so a resumed run's CSV matches a straight one.
+std::string number(double value) { return fmt::format("{}", value); }
+std::string optional_number(const std::optional<double>& value) { return value ? number(*value) : ""; }
+}  // namespace
+
+std::string metrics_csv(const std::vector<MetricsRow>& rows) {
+  std::string out = std::string(header) + "\n";
+  for (const auto& r : rows)
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", r.step, number(r.mean_cost), number(r.degenerate_rate),
+                       number(r.mean_rc), number(r.loss), number(r.entropy), number(r.grad_norm),
+                       optional_number(r.validation_cost), optional_number(r.validation_degenerate_rate),
+                       number(r.kmeans_cost), number(r.steps_per_second));
+  return out;
+}
+
+std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path.string() + ": cannot open");
+  std::string line;
+  if (!std::getline(in, line) || line != header) throw Error(path.string() + " line 1: not an mrta metrics.csv header");
+  std::vector<MetricsRow> rows;
+  for (int line_number = 2; std::getline(in, line); ++line_number) {
+    std::vector<std::string> fields;
+    std::stringstream split(line);
+    for (std::string field; std::getline(split, field, ',');) fields.push_back(field);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    const auto where = path.string() + " line " + std::to_string(line_number);
+    if (static_cast<int>(fields.size()) != columns)
+      throw Error(where + ": expected " + std::to_string(columns) + " fields, got " + std::to_string(fields.size()));
+    auto parse = [&](const std::string& field) {
+      double value = 0.0;
+      const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+      if (error != std::errc() || end != field.data() + field.size()) throw Error(where + ": '" + field + "' is not a number");
+      return value;
+    };
+    auto parse_optional = [&](const std::string& field) -> std::optional<double> {
+      if (field.empty()) return std::nullopt;
+      return parse(field);
+    };
+    MetricsRow r;
+    r.step = static_cast<int>(parse(fields[0]));
+    r.mean_cost = parse(fields[1]);
+    r.degenerate_rate = parse(fields[2]);
+    r.mean_rc = parse(fields[3]);
+    r.loss = parse(fields[4]);
+    r.entropy = parse(fields[5]);
+    r.grad_norm = parse(fields[6]);
+    r.validation_cost = parse_optional(fields[7]);
+    r.validation_degenerate_rate = parse_optional(fields[8]);
+    r.kmeans_cost = parse(fields[9]);
+    r.steps_per_second = parse(fields[10]);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace mrta

@@ -1,0 +1,65 @@
+// Helpers for the agent tests: random data, and the finite-difference gradient
+// check every layer and agent must pass.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "agents/options.hpp"
+#include "env/batch.hpp"
+#include "env/rng.hpp"
+
+namespace mrta::test {
+
+// Standard normal entries times `scale`.
+inline RowMatrix random_matrix(Eigen::Index rows, Eigen::Index cols, Pcg64& rng, double scale = 1.0) {
+  RowMatrix x(rows, cols);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = scale * rng.normal();
+  return x;
+}
+
+// Observations in the unit square, as agents see them.
+inline Batch random_observation(int m, int n, int f, Pcg64& rng) {
+  Batch obs(m, n, f);
+  for (Eigen::Index i = 0; i < obs.data.size(); ++i) obs.data.data()[i] = rng.uniform();
+  return obs;
+}
+
+inline double weighted_sum(const RowMatrix& y, const RowMatrix& r) { return y.cwiseProduct(r).sum(); }
+
+// Central differences (h = 1e-6) of `loss` in every entry of `x`, against the
+// claimed gradient `analytic`: |a − n| <= 1e-5·max(|a|, |n|) + 1e-8 per entry.
+// `x` is perturbed in place and restored.
+inline void expect_gradient(const std::string& what, RowMatrix& x, const RowMatrix& analytic,
+                            const std::function<double()>& loss) {
+  ASSERT_EQ(x.rows(), analytic.rows()) << what;
+  ASSERT_EQ(x.cols(), analytic.cols()) << what;
+  constexpr double h = 1e-6, rtol = 1e-5, atol = 1e-8;
+  int failures = 0;
+  for (Eigen::Index i = 0; i < x.size() && failures < 5; ++i) {
+    const double saved = x.data()[i];
+    x.data()[i] = saved + h;
+    const double up = loss();
+    x.data()[i] = saved - h;
+    const double down = loss();
+    x.data()[i] = saved;
+    const double numeric = (up - down) / (2 * h), a = analytic.data()[i];
+    if (!(std::abs(a - numeric) <= rtol * std::max(std::abs(a), std::abs(numeric)) + atol)) {
+      ++failures;
+      ADD_FAILURE() << what << " entry " << i << ": analytic " << a << ", finite difference " << numeric;
+    }
+  }
+}
+
+// Small options for each registered agent, so a gradient check of every
+// parameter stays fast; an agent not listed here is tested with its defaults.
+inline AgentOptions small_options(const std::string& agent) {
+  if (agent == "mlp") return {{"hidden", "6"}, {"layers", "2"}};
+  if (agent == "moe") return {{"experts", "3"}, {"hidden", "5"}, {"expert_layers", "3"}};
+  return {};
+}
+
+}  // namespace mrta::test

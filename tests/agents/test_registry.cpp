@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "agents/registry.hpp"
+#include "env/error.hpp"
+
+namespace mrta {
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(AgentRegistry, KnowsThePaperAgentsAndTheWorkedExample) {
+  const auto names = agent_names();
+  for (const char* name : {"linear", "mlp", "moe"})
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  for (const auto& name : names) {
+    const AgentSpec& spec = agent_spec(name);
+    EXPECT_EQ(spec.name, name);
+    EXPECT_FALSE(spec.summary.empty()) << name;
+    for (const OptionSpec& option : spec.options) EXPECT_FALSE(option.description.empty()) << name << "." << option.key;
+  }
+}
+
+TEST(AgentRegistry, UnknownNameListsTheKnownOnes) {
+  const std::string message = error_of([] { make_agent("transformer", {}); });
+  EXPECT_NE(message.find("'transformer'"), std::string::npos) << message;
+  for (const auto& name : agent_names()) EXPECT_NE(message.find(name), std::string::npos) << message;
+  EXPECT_EQ(error_of([] { agent_spec("transformer"); }), message);
+}
+
+TEST(AgentRegistry, UnknownOrMalformedOptionsAreErrorsNamingThem) {
+  std::string message = error_of([] { make_agent("mlp", {}, {{"hiden", "64"}}); });
+  EXPECT_NE(message.find("'hiden'"), std::string::npos) << message;
+  EXPECT_NE(message.find("hidden"), std::string::npos) << message;
+  message = error_of([] { make_agent("moe", {}, {{"experts", "three"}}); });
+  EXPECT_NE(message.find("experts='three'"), std::string::npos) << message;
+  message = error_of([] { make_agent("mlp", {}, {{"layers", "0"}}); });
+  EXPECT_NE(message.find("layers='0'"), std::string::npos) << message;
+  message = error_of([] { make_agent("linear", {}, {{"hidden", "8"}}); });
+  EXPECT_NE(message.find("'hidden'"), std::string::npos) << message;
+}
+
+TEST(AgentRegistry, BadDimsAreErrors) {
+  for (const AgentDims dims : {AgentDims{0, 3}, AgentDims{2, 0}, AgentDims{2, -1}, AgentDims{2, max_robots + 1}}) {
+    const std::string message = error_of([&] { make_agent("mlp", dims); });
+    EXPECT_NE(message.find("robots=" + std::to_string(dims.robots)), std::string::npos) << message;
+  }
+}
+
+TEST(AgentRegistry, EveryAgentBuildsWithItsDefaultsAndRecordsThem) {
+  for (const auto& name : agent_names()) {
+    const auto agent = make_agent(name, {2, 4});
+    EXPECT_EQ(agent->name(), name);
+    EXPECT_EQ(agent->dims().features, 2);
+    EXPECT_EQ(agent->dims().robots, 4);
+    const AgentSpec& spec = agent_spec(name);
+    ASSERT_EQ(agent->options().size(), spec.options.size()) << name;
+    for (const OptionSpec& option : spec.options)
+      EXPECT_EQ(agent->options().at(std::string(option.key)), option.default_value) << name;
+  }
+  EXPECT_EQ(make_agent("mlp", {}, {{"hidden", "64"}})->options().at("hidden"), "64");
+}
+
+}  // namespace mrta

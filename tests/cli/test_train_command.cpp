@@ -1,0 +1,78 @@
+// `mrta train`, `mrta agents` and `mrta solve --agent` end to end.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace mrta {
+
+namespace {
+using test::run_cli;
+const std::string small_run = "train --agent mlp --agent-option hidden=16 --waypoints 15 --robots 3 --batch 8 "
+                              "--validation-size 8 --validate-every 5 --checkpoint-every 5 --quiet ";
+}  // namespace
+
+TEST(TrainCommand, WritesARunFolderAndResumes) {
+  const auto dir = test::scratch_dir("train-cli") / "run";
+  const auto first = run_cli(small_run + "--steps 10 --out '" + dir.string() + "'");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  for (const char* file : {"config.json", "metrics.csv", "curve.svg", "checkpoints/latest.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  std::ifstream metrics(dir / "metrics.csv");
+  const std::string csv{std::istreambuf_iterator<char>(metrics), {}};
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 11);  // header + one row per step
+  EXPECT_EQ(csv.rfind("step,mean_cost,", 0), 0u);
+
+  // Without --resume the run is not overwritten.
+  const auto again = run_cli(small_run + "--steps 10 --out '" + dir.string() + "'");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("already holds a training run"), std::string::npos) << again.err;
+
+  const auto resumed = run_cli("train --resume --steps 15 --quiet --out '" + dir.string() + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("step 15"), std::string::npos) << resumed.out;
+
+  // The run folder is an allocator for solve.
+  const auto solved = run_cli("solve --random 15 --seed 2 --robots 3 --json --agent '" + dir.string() + "'");
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  const auto j = nlohmann::json::parse(solved.out);
+  int listed = 0;
+  for (const auto& route : j["routes"]) listed += static_cast<int>(route.size());
+  EXPECT_EQ(listed, 15);
+  const auto sampled = run_cli("solve --random 15 --seed 2 --robots 3 --json --samples 8 --agent '" + dir.string() + "'");
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  EXPECT_LE(nlohmann::json::parse(sampled.out)["cost"].get<double>(), j["cost"].get<double>() * 1.5);
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+TEST(TrainCommand, BadInputExitsTwo) {
+  const auto dir = test::scratch_dir("train-bad");
+  EXPECT_EQ(run_cli(small_run + "--steps 0 --out '" + (dir / "a").string() + "'").exit_code, 2);
+  EXPECT_EQ(run_cli("train --agent nope --steps 5 --quiet --out '" + (dir / "b").string() + "'").exit_code, 2);
+  EXPECT_EQ(run_cli(small_run + "--agent-option width=3 --steps 5 --out '" + (dir / "c").string() + "'").exit_code, 2);
+  EXPECT_EQ(run_cli("train --resume --steps 5 --quiet --out '" + (dir / "missing").string() + "'").exit_code, 2);
+  const auto agent = run_cli("solve --random 10 --robots 3 --agent no-such-model");
+  EXPECT_EQ(agent.exit_code, 2);
+  EXPECT_NE(agent.err.find("no-such-model"), std::string::npos) << agent.err;
+  // A checkpoint for K=3 cannot allocate to 4 robots.
+  ASSERT_EQ(run_cli(small_run + "--steps 5 --out '" + (dir / "k3").string() + "'").exit_code, 0);
+  const auto wrong_k = run_cli("solve --random 10 --robots 4 --agent '" + (dir / "k3").string() + "'");
+  EXPECT_EQ(wrong_k.exit_code, 2);
+  EXPECT_NE(wrong_k.err.find("3 robots"), std::string::npos) << wrong_k.err;
+  // A truncated agent checkpoint file.
+  const auto ckpt = dir / "k3" / "checkpoints" / "step-0000005.agent";
+  std::filesystem::resize_file(ckpt, 100);
+  EXPECT_EQ(run_cli("solve --random 10 --robots 3 --agent '" + ckpt.string() + "'").exit_code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AgentsCommand, ListsAgentsWithTheirOptions) {
+  const auto r = run_cli("agents");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* text : {"mlp", "moe", "hidden=128", "experts=3"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text;
+}
+
+}  // namespace mrta

@@ -1,0 +1,171 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "env/error.hpp"
+#include "learners/trainer.hpp"
+#include "test_support.hpp"
+
+namespace mrta {
+
+namespace {
+TrainDef small_def() {
+  TrainDef def;
+  def.agent = "mlp";
+  def.agent_options = {{"hidden", "32"}};
+  def.waypoints = 20;
+  def.batch = 16;
+  def.steps = 20;
+  def.validate_every = 5;
+  def.validation_size = 16;
+  def.checkpoint_every = 10;
+  def.threads = 1;
+  def.seed = 3;
+  return def;
+}
+
+std::vector<RowMatrix> weights(Agent& agent) {
+  std::vector<RowMatrix> out;
+  for (const auto& p : agent.parameters()) out.push_back(*p.value);
+  return out;
+}
+
+// Every column but the wall-clock one.
+void expect_same_metrics(const std::vector<MetricsRow>& a, const std::vector<MetricsRow>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].step, b[i].step);
+    EXPECT_EQ(a[i].mean_cost, b[i].mean_cost) << "step " << a[i].step;
+    EXPECT_EQ(a[i].loss, b[i].loss) << "step " << a[i].step;
+    EXPECT_EQ(a[i].entropy, b[i].entropy) << "step " << a[i].step;
+    EXPECT_EQ(a[i].grad_norm, b[i].grad_norm) << "step " << a[i].step;
+    EXPECT_EQ(a[i].validation_cost, b[i].validation_cost) << "step " << a[i].step;
+  }
+}
+}  // namespace
+
+TEST(Trainer, ResumingRetracesAStraightRun) {
+  const auto dir = test::scratch_dir("trainer-resume");
+  Trainer straight(small_def());
+  straight.run(dir / "straight", false, nullptr);
+
+  TrainDef half = small_def();
+  half.steps = 10;
+  Trainer first(half);
+  first.run(dir / "resumed", false, nullptr);
+  Trainer second(small_def());
+  second.run(dir / "resumed", true, nullptr);
+
+  EXPECT_EQ(second.step(), 20);
+  EXPECT_EQ(weights(straight.agent()), weights(second.agent()));
+  expect_same_metrics(straight.metrics(), second.metrics());
+  // And the files agree too: metrics.csv read back equals the in-memory rows.
+  expect_same_metrics(read_metrics_csv(dir / "resumed" / "metrics.csv"), straight.metrics());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, SameResultOnOneOrTwoThreads) {
+  TrainDef one = small_def(), two = small_def();
+  one.steps = two.steps = 6;
+  two.threads = 2;
+  Trainer a(one), b(two);
+  for (int i = 0; i < 6; ++i) {
+    const MetricsRow ra = a.train_step(), rb = b.train_step();
+    EXPECT_EQ(ra.loss, rb.loss);
+  }
+  EXPECT_EQ(weights(a.agent()), weights(b.agent()));
+}
+
+TEST(Trainer, ShortRunLowersTheValidationCost) {
+  TrainDef def = small_def();
+  def.agent_options = {{"hidden", "64"}};
+  def.waypoints = 30;
+  def.batch = 32;
+  def.validation_size = 64;
+  Trainer trainer(def);
+  const Evaluation untrained = trainer.validate();
+  for (int i = 0; i < 150; ++i) trainer.train_step();
+  const Evaluation trained = trainer.validate();
+  // An untrained per-waypoint MLP sends nearly everything to one robot:
+  // degenerate plans counted at the penalty (10). Training must fix that.
+  EXPECT_LT(trained.mean_cost, untrained.mean_cost - 1.0)
+      << "untrained " << untrained.mean_cost << " trained " << trained.mean_cost << " kmeans "
+      << trainer.kmeans().mean_cost;
+  EXPECT_LT(trained.degenerate_rate, untrained.degenerate_rate);
+}
+
+TEST(Trainer, MinCutAsLossLowersRcAlongItsGradient) {
+  TrainDef def = small_def();
+  def.reward.mincut_as_loss = true;
+  def.reward.lambda = 1.0;  // the loss is λ·Rc alone: every step must lower it on average
+  def.adam.lr = 0.003;
+  Trainer trainer(def);
+  double first = 0, last = 0;
+  for (int i = 0; i < 40; ++i) {
+    const double rc = trainer.train_step().mean_rc;
+    if (i < 5) first += rc;
+    if (i >= 35) last += rc;
+  }
+  EXPECT_LT(last, first);
+}
+
+TEST(Trainer, RefusesToOverwriteARunAndRejectsBadCheckpoints) {
+  const auto dir = test::scratch_dir("trainer-bad");
+  TrainDef def = small_def();
+  def.steps = 10;
+  Trainer(def).run(dir, false, nullptr);
+  EXPECT_THROW(Trainer(def).run(dir, false, nullptr), Error);
+
+  // A different configuration cannot resume this run.
+  TrainDef other = def;
+  other.seed = 99;
+  EXPECT_THROW(Trainer(other).run(dir, true, nullptr), Error);
+
+  // A truncated optimiser state is an error naming the file, not a crash.
+  const auto state = dir / "checkpoints" / "step-0000010.state";
+  const auto size = std::filesystem::file_size(state);
+  std::filesystem::resize_file(state, size / 2);
+  TrainDef more = def;
+  more.steps = 20;
+  try {
+    Trainer(more).run(dir, true, nullptr);
+    FAIL() << "resumed from a truncated state";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("step-0000010.state"), std::string::npos) << e.what();
+  }
+  // A foreign file in its place.
+  std::ofstream(state) << "{\"not\": \"a state\"}";
+  EXPECT_THROW(Trainer(more).run(dir, true, nullptr), Error);
+  // Resuming a folder without a run.
+  EXPECT_THROW(Trainer(more).run(dir / "empty", true, nullptr), Error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, RejectsBadConfiguration) {
+  TrainDef def = small_def();
+  def.batch = 1;
+  EXPECT_THROW(Trainer{def}, Error);
+  def = small_def();
+  def.agent = "transformer-xl";
+  EXPECT_THROW(Trainer{def}, Error);
+  def = small_def();
+  def.reward.lambda = 1.5;
+  EXPECT_THROW(Trainer{def}, Error);
+  def = small_def();
+  def.problem.robots = 21;
+  EXPECT_THROW(Trainer{def}, Error);
+}
+
+TEST(TrainDefJson, RoundTrips) {
+  TrainDef def = small_def();
+  def.reward.mincut_as_loss = true;
+  def.problem.objective = Objective::max;
+  const auto dir = test::scratch_dir("traindef");
+  std::ofstream(dir / "config.json") << train_def_json(def);
+  EXPECT_EQ(train_def_json(read_train_def(dir / "config.json")), train_def_json(def));
+  std::ofstream(dir / "bad.json") << "{\"agent\": \"mlp\"}";
+  EXPECT_THROW(read_train_def(dir / "bad.json"), Error);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace mrta
