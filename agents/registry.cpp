@@ -13,7 +13,8 @@ namespace mrta {
 #define MRTA_AGENTS(X) \
   X(linear_agent)      \
   X(mlp_agent)         \
-  X(moe_agent)
+  X(moe_agent)         \
+  X(attention_agent)
 
 #define MRTA_DECLARE_AGENT(spec) extern const AgentSpec spec;
 MRTA_AGENTS(MRTA_DECLARE_AGENT)

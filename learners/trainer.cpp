@@ -266,6 +266,11 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
       const Evaluation e = validate();
       row.validation_cost = e.mean_cost;
       row.validation_degenerate_rate = e.degenerate_rate;
+      // best.agent: the weights with the lowest validation cost so far, the ones to ship.
+      if (!best_validation_ || e.mean_cost < *best_validation_) {
+        best_validation_ = e.mean_cost;
+        agent_->save(dir / "checkpoints" / "best.agent");
+      }
     }
     metrics_.push_back(row);
     if (progress) {
@@ -387,6 +392,10 @@ void Trainer::load_checkpoint(const fs::path& dir) {
   adam_->set_steps(adam_steps);
   metrics_ = std::move(rows);
   step_ = step;
+  best_validation_.reset();
+  for (const auto& r : metrics_)
+    if (r.validation_cost && (!best_validation_ || *r.validation_cost < *best_validation_))
+      best_validation_ = r.validation_cost;
 }
 
 }  // namespace mrta

@@ -3,7 +3,8 @@
 //   env.step(S, P) -> R0, Rc, degenerate;  R = (λ-1)·z(R0) - λ·Rc
 //   loss = -mean(R · log p(S|X)) [+ λ·mean Rc(P) when Rc is a loss];  Adam step
 // A run lives in one folder: config.json, metrics.csv, curve.svg and
-// checkpoints/ with `latest.json` naming the newest complete checkpoint.
+// checkpoints/ with `latest.json` naming the newest complete checkpoint and
+// `best.agent`, the weights of the lowest validation cost so far.
 // Step t draws its instances from derive_seed(seed, 2t) and its samples from
 // derive_seed(seed, 2t+1), so a resumed run retraces a straight one exactly.
 #pragma once
@@ -67,6 +68,7 @@ class Trainer {
   Evaluation kmeans_;
   int step_ = 0;
   std::vector<MetricsRow> metrics_;
+  std::optional<double> best_validation_;
 };
 
 // The config.json of a run, and back. Unknown or missing keys: mrta::Error naming the file.

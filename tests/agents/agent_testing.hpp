@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "agents/agent.hpp"
 #include "agents/options.hpp"
 #include "env/batch.hpp"
 #include "env/rng.hpp"
@@ -59,7 +60,20 @@ inline void expect_gradient(const std::string& what, RowMatrix& x, const RowMatr
 inline AgentOptions small_options(const std::string& agent) {
   if (agent == "mlp") return {{"hidden", "6"}, {"layers", "2"}};
   if (agent == "moe") return {{"experts", "3"}, {"hidden", "5"}, {"expert_layers", "3"}};
+  if (agent == "attention") return {{"dim", "4"}, {"heads", "2"}, {"layers", "2"}, {"ff", "5"}};
   return {};
+}
+
+// A per-waypoint agent: each row of a batched forward equals that waypoint run alone.
+inline void expect_scores_each_waypoint_alone(Agent& agent, std::uint64_t seed) {
+  Pcg64 rng(seed);
+  const Batch obs = random_observation(2, 7, agent.dims().features, rng);
+  const RowMatrix batched = agent.forward(obs).data;
+  for (Eigen::Index row = 0; row < batched.rows(); ++row) {
+    Batch alone(1, 1, agent.dims().features);
+    alone.data = obs.data.row(row);
+    EXPECT_TRUE(agent.forward(alone).data.isApprox(batched.row(row), 1e-13)) << "row " << row;
+  }
 }
 
 }  // namespace mrta::test

@@ -43,14 +43,7 @@ TEST(MlpAgent, LayersAndHiddenSetDepthAndWidth) {
 
 TEST(MlpAgent, EachWaypointIsScoredOnItsOwn) {
   const auto agent = make_agent("mlp", {2, 3}, {{"layers", "2"}, {"hidden", "8"}}, 3);
-  Pcg64 rng(6);
-  const Batch obs = test::random_observation(2, 7, 2, rng);
-  const RowMatrix batched = agent->forward(obs).data;
-  for (Eigen::Index row = 0; row < batched.rows(); ++row) {
-    Batch alone(1, 1, 2);
-    alone.data = obs.data.row(row);
-    EXPECT_TRUE(agent->forward(alone).data.isApprox(batched.row(row), 1e-13)) << "row " << row;
-  }
+  test::expect_scores_each_waypoint_alone(*agent, 6);
 }
 
 }  // namespace mrta

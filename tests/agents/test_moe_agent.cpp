@@ -73,14 +73,7 @@ TEST(MoeAgent, OneExpertIsThatExpertAlone) {
 
 TEST(MoeAgent, EachWaypointIsScoredOnItsOwn) {
   const auto agent = make_moe({{"hidden", "6"}, {"expert_layers", "2"}}, 4, 7);
-  Pcg64 rng(8);
-  const Batch obs = test::random_observation(2, 6, 2, rng);
-  const RowMatrix batched = agent->forward(obs).data;
-  for (Eigen::Index row = 0; row < batched.rows(); ++row) {
-    Batch alone(1, 1, 2);
-    alone.data = obs.data.row(row);
-    EXPECT_TRUE(agent->forward(alone).data.isApprox(batched.row(row), 1e-13)) << "row " << row;
-  }
+  test::expect_scores_each_waypoint_alone(*agent, 8);
 }
 
 }  // namespace mrta

@@ -14,6 +14,18 @@ Batch random_logits(int m, int n, int k, std::uint64_t seed) {
   for (Eigen::Index i = 0; i < logits.data.size(); ++i) logits.data.data()[i] = 2.0 * rng.normal();
   return logits;
 }
+
+// grad must be d objective / d logits: checked entry by entry by central differences.
+template <class Objective>
+void expect_gradient(const Batch& logits, const Batch& grad, Objective objective) {
+  const double h = 1e-6;
+  for (Eigen::Index i = 0; i < logits.data.size(); ++i) {
+    Batch up = logits, down = logits;
+    up.data.data()[i] += h;
+    down.data.data()[i] -= h;
+    EXPECT_NEAR(grad.data.data()[i], (objective(up) - objective(down)) / (2 * h), 1e-7) << "entry " << i;
+  }
+}
 }  // namespace
 
 TEST(CategoricalPolicy, ProbabilitiesAreSoftmaxRowsEvenForHugeLogits) {
@@ -84,13 +96,7 @@ TEST(CategoricalPolicy, LogProbGradientMatchesFiniteDifferences) {
     const auto lp = p.log_prob(labels);
     return weight[0] * lp[0] + weight[1] * lp[1] + weight[2] * lp[2];
   };
-  const double h = 1e-6;
-  for (Eigen::Index i = 0; i < logits.data.size(); ++i) {
-    Batch up = logits, down = logits;
-    up.data.data()[i] += h;
-    down.data.data()[i] -= h;
-    EXPECT_NEAR(grad.data.data()[i], (objective(up) - objective(down)) / (2 * h), 1e-7) << i;
-  }
+  expect_gradient(logits, grad, objective);
 }
 
 TEST(CategoricalPolicy, ProbabilityGradientChainsThroughTheSoftmax) {
@@ -105,13 +111,7 @@ TEST(CategoricalPolicy, ProbabilityGradientChainsThroughTheSoftmax) {
     p.set_logits(z);
     return (p.probabilities().data.array() * g.data.array()).sum();
   };
-  const double h = 1e-6;
-  for (Eigen::Index i = 0; i < logits.data.size(); ++i) {
-    Batch up = logits, down = logits;
-    up.data.data()[i] += h;
-    down.data.data()[i] -= h;
-    EXPECT_NEAR(grad.data.data()[i], (objective(up) - objective(down)) / (2 * h), 1e-7) << i;
-  }
+  expect_gradient(logits, grad, objective);
 }
 
 }  // namespace mrta

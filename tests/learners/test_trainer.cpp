@@ -64,6 +64,19 @@ TEST(Trainer, ResumingRetracesAStraightRun) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Trainer, BestAgentHoldsTheLowestValidationCost) {
+  const auto dir = test::scratch_dir("trainer-best");
+  Trainer trainer(small_def());
+  trainer.run(dir, false, nullptr);
+  double best = 1e300;
+  for (const auto& row : trainer.metrics())
+    if (row.validation_cost) best = std::min(best, *row.validation_cost);
+  Trainer fresh(small_def());
+  fresh.agent().load(dir / "checkpoints" / "best.agent");
+  EXPECT_EQ(fresh.validate().mean_cost, best);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trainer, SameResultOnOneOrTwoThreads) {
   TrainDef one = small_def(), two = small_def();
   one.steps = two.steps = 6;
