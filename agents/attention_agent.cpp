@@ -34,7 +34,7 @@ constexpr OptionSpec attention_options[] = {
     {"heads", "4", "attention heads per layer, 1..64; each has d/heads dimensions"},
     {"layers", "2", "encoder layers (self-attention + feed-forward, each with a residual), 1..16"},
     {"ff", "128", "hidden units of each layer's feed-forward, 1..4096"},
-    {"norm", "none", "layer norm: none, or pre (before each sub-layer and the head)"},
+    {"norm", "pre", "layer norm: pre (before each sub-layer and the head; without it training at lr 0.002 collapsed to one robot), or none"},
 };
 
 // Layer norm over each row's d entries: y = (x − mean) / √(var + ε) ⊙ gain + bias.

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "env/error.hpp"
 #include "learners/trainer.hpp"
+#include "solvers/allocator.hpp"
 
 namespace mrta::cli {
 
@@ -75,9 +76,10 @@ void add_train(CLI::App& app) {
     const auto& last = trainer.metrics().back();
     progress.finish(fmt::format("validation {:.4f} vs kmeans {:.4f} (unit square)",
                                 last.validation_cost.value_or(0.0), trainer.kmeans().mean_cost));
-    std::cout << fmt::format("{}: step {}, validation cost {:.4f}, kmeans {:.4f}, checkpoint {}\n", args->out,
-                             trainer.step(), last.validation_cost.value_or(0.0), trainer.kmeans().mean_cost,
-                             latest_agent_checkpoint(args->out).string());
+    auto random = make_allocator("random");
+    std::cout << fmt::format("{}: step {}, validation cost {:.4f}, kmeans {:.4f}, random {:.4f}, checkpoint {}\n",
+                             args->out, trainer.step(), last.validation_cost.value_or(0.0), trainer.kmeans().mean_cost,
+                             trainer.evaluate_allocator(*random).mean_cost, latest_agent_checkpoint(args->out).string());
   });
 }
 

@@ -158,15 +158,18 @@ Trainer::Trainer(TrainDef def)
       validation_env_(env_def(def_, def_.validation_size)),
       adam_(std::make_unique<Adam>(agent_->parameters(), def_.adam)) {
   // kmeans on the validation set, once: the bar the learned policy is measured against.
+  kmeans_ = evaluate_allocator(*make_allocator("kmeans"));
+}
+
+Evaluation Trainer::evaluate_allocator(Allocator& allocator) {
   const Observation& obs = validation_env_.reset(def_.validation_seed);
-  auto kmeans_allocator = make_allocator("kmeans");
   Labels labels(obs.waypoints.m, obs.waypoints.n);
   for (int m = 0; m < obs.waypoints.m; ++m) {
     const Points unit = obs.waypoints.instance(m);
-    const auto row = kmeans_allocator->allocate(unit, def_.problem, def_.validation_seed);
+    const auto row = allocator.allocate(unit, def_.problem, def_.validation_seed);
     for (int n = 0; n < obs.waypoints.n; ++n) labels(m, n) = row[n];
   }
-  kmeans_ = evaluate(validation_env_.step(labels), def_.reward.penalty);
+  return evaluate(validation_env_.step(labels), def_.reward.penalty);
 }
 
 MetricsRow Trainer::train_step() {
@@ -321,10 +324,11 @@ void Trainer::save_checkpoint(const fs::path& dir) {
   write_file_atomically(folder / "latest.json",
                         json{{"step", step_}, {"agent", name + ".agent"}, {"state", name + ".state"}}.dump() + "\n");
 
-  // Keep the newest few checkpoints.
+  // Keep the newest few step checkpoints (best.agent is not one of them).
   std::vector<fs::path> agents;
   for (const auto& entry : fs::directory_iterator(folder))
-    if (entry.path().extension() == ".agent") agents.push_back(entry.path());
+    if (entry.path().extension() == ".agent" && entry.path().stem().string().starts_with("step-"))
+      agents.push_back(entry.path());
   std::sort(agents.begin(), agents.end());
   for (std::size_t i = 0; i + kept_checkpoints < agents.size(); ++i) {
     fs::remove(agents[i]);

@@ -21,6 +21,7 @@
 #include "learners/metrics.hpp"
 #include "learners/progress.hpp"
 #include "learners/train_def.hpp"
+#include "solvers/allocator.hpp"
 
 namespace mrta {
 
@@ -40,6 +41,8 @@ class Trainer {
   // Greedy decoding of the fixed validation set, and kmeans on the same set.
   Evaluation validate();
   const Evaluation& kmeans() const { return kmeans_; }
+  // Any allocator on the same validation set, seeded with validation_seed.
+  Evaluation evaluate_allocator(Allocator& allocator);
 
   // Trains to def.steps inside `dir`, validating, logging and checkpointing
   // as configured; `progress` may be null. With resume, continues from the

@@ -53,9 +53,10 @@ void check_every_parameter(Agent& agent, const std::string& what, const std::fun
 }  // namespace
 
 TEST(AttentionAgent, DefaultsAndParameterLayout) {
-  const auto agent = make_agent("attention", {2, 3});
-  EXPECT_EQ(agent->options(),
-            (AgentOptions{{"dim", "64"}, {"heads", "4"}, {"layers", "2"}, {"ff", "128"}, {"norm", "none"}}));
+  EXPECT_EQ(make_agent("attention", {2, 3})->options(),
+            (AgentOptions{{"dim", "64"}, {"heads", "4"}, {"layers", "2"}, {"ff", "128"}, {"norm", "pre"}}));
+  // The layout without the layer norms' gains and biases.
+  const auto agent = make_agent("attention", {2, 3}, {{"norm", "none"}});
   std::vector<std::string> names;
   for (const ParamRef& p : agent->parameters()) names.push_back(p.name);
   const std::vector<std::string> layer_params = {

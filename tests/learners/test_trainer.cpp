@@ -66,8 +66,12 @@ TEST(Trainer, ResumingRetracesAStraightRun) {
 
 TEST(Trainer, BestAgentHoldsTheLowestValidationCost) {
   const auto dir = test::scratch_dir("trainer-best");
-  Trainer trainer(small_def());
+  TrainDef def = small_def();
+  def.checkpoint_every = 4;  // five step checkpoints: the oldest two are pruned, best.agent stays
+  Trainer trainer(def);
   trainer.run(dir, false, nullptr);
+  EXPECT_FALSE(std::filesystem::exists(dir / "checkpoints" / "step-0000008.agent"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoints" / "step-0000012.agent"));
   double best = 1e300;
   for (const auto& row : trainer.metrics())
     if (row.validation_cost) best = std::min(best, *row.validation_cost);
