@@ -2,7 +2,10 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
+
+#include "env/error.hpp"
 
 namespace mrta::test {
 
@@ -20,6 +23,16 @@ struct CliResult {
 };
 // Runs the built `mrta` binary with `args` (a shell-quoted string).
 CliResult run_cli(const std::string& args);
+
+// The message of the mrta::Error that f throws, or "(no error)".
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 }  // namespace mrta::test
 

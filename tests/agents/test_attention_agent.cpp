@@ -27,15 +27,6 @@ AgentOptions small(const std::string& norm, int dim = 4, int heads = 2, int laye
           {"ff", std::to_string(ff)}, {"norm", norm}};
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 // Moves every parameter off its initialisation (zero biases, unit gains), so
 // every term of the gradient is exercised and no ReLU sits on its kink.
 void perturb(Agent& agent, Pcg64& rng) {
@@ -276,19 +267,19 @@ TEST(AttentionAgent, EmptyBatchesGiveEmptyLogits) {
 }
 
 TEST(AttentionAgent, OptionsAreCheckedAndErrorsNameThem) {
-  std::string message = error_of([] { make_agent("attention", {2, 3}, {{"dim", "6"}, {"heads", "4"}}); });
+  std::string message = test::error_of([] { make_agent("attention", {2, 3}, {{"dim", "6"}, {"heads", "4"}}); });
   EXPECT_NE(message.find("dim='6'"), std::string::npos) << message;
   EXPECT_NE(message.find("heads='4'"), std::string::npos) << message;
   EXPECT_NE(message.find("divisible"), std::string::npos) << message;
-  message = error_of([] { make_agent("attention", {2, 3}, {{"heads", "0"}}); });
+  message = test::error_of([] { make_agent("attention", {2, 3}, {{"heads", "0"}}); });
   EXPECT_NE(message.find("heads='0'"), std::string::npos) << message;
-  message = error_of([] { make_agent("attention", {2, 3}, {{"layers", "0"}}); });
+  message = test::error_of([] { make_agent("attention", {2, 3}, {{"layers", "0"}}); });
   EXPECT_NE(message.find("layers='0'"), std::string::npos) << message;
-  message = error_of([] { make_agent("attention", {2, 3}, {{"ff", "x"}}); });
+  message = test::error_of([] { make_agent("attention", {2, 3}, {{"ff", "x"}}); });
   EXPECT_NE(message.find("ff='x'"), std::string::npos) << message;
-  message = error_of([] { make_agent("attention", {2, 3}, {{"norm", "post"}}); });
+  message = test::error_of([] { make_agent("attention", {2, 3}, {{"norm", "post"}}); });
   EXPECT_NE(message.find("norm='post'"), std::string::npos) << message;
-  message = error_of([] { make_agent("attention", {2, 3}, {{"hidden", "8"}}); });
+  message = test::error_of([] { make_agent("attention", {2, 3}, {{"hidden", "8"}}); });
   EXPECT_NE(message.find("'hidden'"), std::string::npos) << message;
   EXPECT_NO_THROW(make_agent("attention", {2, 3}, {{"dim", "12"}, {"heads", "3"}, {"layers", "1"}, {"ff", "1"}}));
   EXPECT_NO_THROW(make_agent("attention", {2, 3}, {{"dim", "1"}, {"heads", "1"}}));

@@ -5,21 +5,9 @@
 
 #include "agents/registry.hpp"
 #include "env/error.hpp"
+#include "test_support.hpp"
 
 namespace mrta {
-
-namespace {
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-}  // namespace
 
 TEST(AgentRegistry, KnowsThePaperAgentsAndTheWorkedExample) {
   const auto names = agent_names();
@@ -34,27 +22,27 @@ TEST(AgentRegistry, KnowsThePaperAgentsAndTheWorkedExample) {
 }
 
 TEST(AgentRegistry, UnknownNameListsTheKnownOnes) {
-  const std::string message = error_of([] { make_agent("transformer", {}); });
+  const std::string message = test::error_of([] { make_agent("transformer", {}); });
   EXPECT_NE(message.find("'transformer'"), std::string::npos) << message;
   for (const auto& name : agent_names()) EXPECT_NE(message.find(name), std::string::npos) << message;
-  EXPECT_EQ(error_of([] { agent_spec("transformer"); }), message);
+  EXPECT_EQ(test::error_of([] { agent_spec("transformer"); }), message);
 }
 
 TEST(AgentRegistry, UnknownOrMalformedOptionsAreErrorsNamingThem) {
-  std::string message = error_of([] { make_agent("mlp", {}, {{"hiden", "64"}}); });
+  std::string message = test::error_of([] { make_agent("mlp", {}, {{"hiden", "64"}}); });
   EXPECT_NE(message.find("'hiden'"), std::string::npos) << message;
   EXPECT_NE(message.find("hidden"), std::string::npos) << message;
-  message = error_of([] { make_agent("moe", {}, {{"experts", "three"}}); });
+  message = test::error_of([] { make_agent("moe", {}, {{"experts", "three"}}); });
   EXPECT_NE(message.find("experts='three'"), std::string::npos) << message;
-  message = error_of([] { make_agent("mlp", {}, {{"layers", "0"}}); });
+  message = test::error_of([] { make_agent("mlp", {}, {{"layers", "0"}}); });
   EXPECT_NE(message.find("layers='0'"), std::string::npos) << message;
-  message = error_of([] { make_agent("linear", {}, {{"hidden", "8"}}); });
+  message = test::error_of([] { make_agent("linear", {}, {{"hidden", "8"}}); });
   EXPECT_NE(message.find("'hidden'"), std::string::npos) << message;
 }
 
 TEST(AgentRegistry, BadDimsAreErrors) {
   for (const AgentDims dims : {AgentDims{0, 3}, AgentDims{2, 0}, AgentDims{2, -1}, AgentDims{2, max_robots + 1}}) {
-    const std::string message = error_of([&] { make_agent("mlp", dims); });
+    const std::string message = test::error_of([&] { make_agent("mlp", dims); });
     EXPECT_NE(message.find("robots=" + std::to_string(dims.robots)), std::string::npos) << message;
   }
 }
