@@ -70,8 +70,7 @@ void add_train(CLI::App& app) {
         for (const auto& [key, value] : parse_agent_options(option)) def.agent_options[key] = value;
     }
     Trainer trainer(def);
-    const int first = 0;
-    Progress progress("train " + def.agent, def.steps, first, stderr, args->quiet);
+    Progress progress("train " + def.agent, def.steps, stderr, args->quiet);
     trainer.run(args->out, args->resume, &progress);
     const auto& last = trainer.metrics().back();
     progress.finish(fmt::format("validation {:.4f} vs kmeans {:.4f} (unit square)",

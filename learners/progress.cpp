@@ -14,10 +14,9 @@ std::string format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
-Progress::Progress(std::string label, int total, int first, std::FILE* stream, bool quiet)
+Progress::Progress(std::string label, int total, std::FILE* stream, bool quiet)
     : label_(std::move(label)),
       total_(total),
-      first_(first),
       stream_(stream),
       quiet_(quiet),
       terminal_(::isatty(::fileno(stream)) != 0),
@@ -27,6 +26,9 @@ Progress::Progress(std::string label, int total, int first, std::FILE* stream, b
 void Progress::update(int done, const std::string& status) {
   if (quiet_ || total_ <= 0) return;
   const auto now = std::chrono::steady_clock::now();
+  if (first_ < 0) {
+    first_ = done - 1;  // the first update reports one unit finished since start
+  }
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const int percent = static_cast<int>(100LL * done / total_);
   const int since = done - first_;

@@ -10,9 +10,10 @@ namespace mrta {
 
 class Progress {
  public:
-  // total: units of work (e.g. steps); first: units already done (a resumed run).
+  // total: units of work (e.g. steps). The ETA counts from the first update,
+  // so a resumed run's earlier units do not make it look faster than it is.
   // `stream` is usually stderr; a terminal gets the bar, anything else plain lines.
-  Progress(std::string label, int total, int first = 0, std::FILE* stream = stderr, bool quiet = false);
+  Progress(std::string label, int total, std::FILE* stream = stderr, bool quiet = false);
 
   // Reports `done` units finished, with a short status (e.g. "cost 5.81").
   void update(int done, const std::string& status);
@@ -20,7 +21,8 @@ class Progress {
 
  private:
   std::string label_;
-  int total_, first_;
+  int total_;
+  int first_ = -1;  // units done before the first update; -1 until then
   std::FILE* stream_;
   bool quiet_, terminal_;
   int last_percent_ = -1;
