@@ -80,6 +80,26 @@ bool harmless(const Entry& entry) {
   text::fail(source, line, "unknown keyword '" + entry.key + "'");
 }
 
+// Walks the header "KEY : value" lines up to the line `section`, rejecting a
+// repeated keyword (COMMENT may repeat) and handing every other entry to
+// on_entry(entry, line). Returns the index of the first line after `section`.
+template <class OnEntry>
+int read_header(const std::vector<std::string_view>& lines, const std::string& source, const std::string& section,
+                OnEntry on_entry) {
+  std::set<std::string> given;
+  int line = 0;  // 1-based number of lines[line - 1]
+  for (;;) {
+    if (line == static_cast<int>(lines.size())) text::fail(source, line, "end of file before " + section);
+    const std::string_view row = text::trim(lines[line++]);
+    if (row.empty()) continue;
+    const Entry entry = parse_entry(row);
+    if (entry.key == section) return line;
+    if (entry.key != "COMMENT" && !given.insert(entry.key).second)
+      text::fail(source, line, entry.key + " is given twice");
+    on_entry(entry, line);
+  }
+}
+
 }  // namespace
 
 Instance load_tsplib(const std::filesystem::path& path) {
@@ -91,31 +111,22 @@ Instance load_tsplib(const std::filesystem::path& path) {
   Instance instance;
   int dimension = 0;  // 0 until DIMENSION is read
   bool has_edge_weight = false;
-  std::set<std::string> given;
-  int line = 0;  // 1-based number of lines[line - 1]
-  for (;;) {
-    if (line == line_count) text::fail(source, line, "end of file before NODE_COORD_SECTION");
-    const std::string_view row = text::trim(lines[line++]);
-    if (row.empty()) continue;
-    const Entry entry = parse_entry(row);
-    if (entry.key == "NODE_COORD_SECTION") break;
-    if (entry.key != "COMMENT" && !given.insert(entry.key).second)
-      text::fail(source, line, entry.key + " is given twice");
+  int line = read_header(lines, source, "NODE_COORD_SECTION", [&](const Entry& entry, int at) {
     if (entry.key == "EOF") {
-      text::fail(source, line, "EOF before NODE_COORD_SECTION");
+      text::fail(source, at, "EOF before NODE_COORD_SECTION");
     } else if (entry.key == "NAME") {
       instance.name = entry.value;
     } else if (entry.key == "TYPE") {
-      if (upper(entry.value) != "TSP") text::fail(source, line, "TYPE '" + entry.value + "' is not supported (only TSP)");
+      if (upper(entry.value) != "TSP") text::fail(source, at, "TYPE '" + entry.value + "' is not supported (only TSP)");
     } else if (entry.key == "DIMENSION") {
-      dimension = parse_dimension(entry.value, source, line);
+      dimension = parse_dimension(entry.value, source, at);
     } else if (entry.key == "EDGE_WEIGHT_TYPE") {
-      instance.edge_weight = parse_edge_weight_type(entry.value, source, line);
+      instance.edge_weight = parse_edge_weight_type(entry.value, source, at);
       has_edge_weight = true;
     } else if (!harmless(entry)) {
-      reject_keyword(entry, source, line);
+      reject_keyword(entry, source, at);
     }
-  }
+  });
   if (dimension == 0) text::fail(source, line, "NODE_COORD_SECTION before DIMENSION");
   // Without it `--distance tsplib` would have to guess how to round.
   if (!has_edge_weight) text::fail(source, line, "NODE_COORD_SECTION before EDGE_WEIGHT_TYPE");
@@ -164,24 +175,15 @@ std::vector<int> load_tsplib_tour(const std::filesystem::path& path) {
   const int line_count = static_cast<int>(lines.size());
 
   int dimension = 0;
-  std::set<std::string> given;
-  int line = 0;
-  for (;;) {
-    if (line == line_count) text::fail(source, line, "end of file before TOUR_SECTION");
-    const std::string_view row = text::trim(lines[line++]);
-    if (row.empty()) continue;
-    const Entry entry = parse_entry(row);
-    if (entry.key == "TOUR_SECTION") break;
-    if (entry.key != "COMMENT" && !given.insert(entry.key).second)
-      text::fail(source, line, entry.key + " is given twice");
+  int line = read_header(lines, source, "TOUR_SECTION", [&](const Entry& entry, int at) {
     if (entry.key == "TYPE") {
-      if (upper(entry.value) != "TOUR") text::fail(source, line, "TYPE '" + entry.value + "' is not TOUR");
+      if (upper(entry.value) != "TOUR") text::fail(source, at, "TYPE '" + entry.value + "' is not TOUR");
     } else if (entry.key == "DIMENSION") {
-      dimension = parse_dimension(entry.value, source, line);
+      dimension = parse_dimension(entry.value, source, at);
     } else if (entry.key != "NAME" && entry.key != "COMMENT") {
-      reject_keyword(entry, source, line);
+      reject_keyword(entry, source, at);
     }
-  }
+  });
   if (dimension == 0) text::fail(source, line, "TOUR_SECTION before DIMENSION");
 
   // Ids may sit one or many to a line; -1 (or EOF) ends the tour.
