@@ -13,7 +13,6 @@ option(MRTA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MRTA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRTA_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(MRTA_WERROR "Treat warnings as errors" OFF)
-option(MRTA_AVX2 "Build for x86-64-v3 (AVX2 + FMA): the networks' matrix products run 2-4x faster than on baseline x86-64" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -29,9 +28,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # concatenation at -O2 (GCC bug 105329, fixed in 13): a false positive.
   add_compile_options(-Wno-restrict)
 endif()
-if(MRTA_AVX2)
-  add_compile_options(-march=x86-64-v3)
-endif()
+include(cmake/TargetArch.cmake)
 if(MRTA_WERROR)
   add_compile_options(-Werror)
 endif()

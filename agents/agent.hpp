@@ -8,6 +8,8 @@
 // Use: logits = forward(obs); backward(dL/dlogits) adds dL/dθ to every
 // parameter's gradient; an optimiser reads parameters() and zero_grad()s.
 // Not thread-safe: an agent keeps its activations between forward and backward.
+// An agent may spread one forward or backward over a WorkerPool (set_workers);
+// its results are the same bits with or without one (agents/row_tasks.hpp).
 // Agents are made by name (agents/registry.hpp); writing one: docs/adding-an-agent.md.
 #pragma once
 
@@ -21,6 +23,7 @@
 #include "agents/options.hpp"
 #include "agents/parameter.hpp"
 #include "env/batch.hpp"
+#include "env/parallel.hpp"
 
 namespace mrta {
 
@@ -48,6 +51,10 @@ class Agent {
   // gradients (call zero_grad() between steps). Shape mismatch, or no forward yet: mrta::Error.
   void backward(const Batch& dlogits);
 
+  // Threads for forward and backward; null (the default) runs on the caller's
+  // thread only. The pool must outlive the agent's use of it.
+  void set_workers(WorkerPool* pool) { workers_ = pool; }
+
   std::span<const ParamRef> parameters() { return params_; }
   std::size_t parameter_count() const;  // scalars over all parameters
   void zero_grad();
@@ -65,6 +72,8 @@ class Agent {
   virtual void forward_impl(const Batch& obs, Batch& logits) = 0;
   virtual void backward_impl(const Batch& obs, const Batch& dlogits) = 0;
 
+  WorkerPool* workers() const { return workers_; }
+
   // Constructors list their parameters once; names must be unique.
   void add_parameters(std::vector<ParamRef> refs);
 
@@ -76,6 +85,7 @@ class Agent {
   Batch input_;   // last observation
   Batch logits_;  // last output
   bool has_forward_ = false;
+  WorkerPool* workers_ = nullptr;
 };
 
 }  // namespace mrta

@@ -23,15 +23,24 @@ void Linear::init_xavier(Pcg64& rng) {
 }
 
 void Linear::forward(const RowMatrix& x, RowMatrix& y) const {
-  y.noalias() = x * weight;
-  y.rowwise() += bias.row(0);
+  y.resize(x.rows(), outputs());
+  forward_rows(x, y, {0, x.rows()});
+}
+
+void Linear::forward_rows(const RowMatrix& x, RowMatrix& y, IndexRange rows) const {
+  auto out = y.middleRows(rows.begin, rows.count);
+  out.noalias() = x.middleRows(rows.begin, rows.count) * weight;
+  out.rowwise() += bias.row(0);
 }
 
 void Linear::backward(const RowMatrix& dy, RowMatrix& dx) const { dx.noalias() = dy * weight.transpose(); }
 
-void Linear::gradient(const RowMatrix& x, const RowMatrix& dy) {
-  weight_grad.noalias() += x.transpose() * dy;
-  bias_grad += dy.colwise().sum();
+void Linear::gradient(const RowMatrix& x, const RowMatrix& dy) { gradient_columns(x, dy, {0, outputs()}); }
+
+void Linear::gradient_columns(const RowMatrix& x, const RowMatrix& dy, IndexRange columns) {
+  const auto dy_block = dy.middleCols(columns.begin, columns.count);
+  weight_grad.middleCols(columns.begin, columns.count).noalias() += x.transpose() * dy_block;
+  bias_grad.middleCols(columns.begin, columns.count) += dy_block.colwise().sum();
 }
 
 std::vector<ParamRef> Linear::parameters(const std::string& prefix) {

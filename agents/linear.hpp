@@ -1,13 +1,16 @@
 // Linear layer on a batch of rows: y = x·W + b.
 //   x: R×in, W: in×out, b: 1×out, y: R×out, for any row count R.
 // The mlpack split: forward (outputs), backward (gradient w.r.t. the input),
-// gradient (accumulates the parameter gradients).
+// gradient (accumulates the parameter gradients). The *_rows / *_columns forms
+// do one slice of the same work, so callers can spread it over threads
+// (agents/row_tasks.hpp); outputs must already have their full size.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "agents/parameter.hpp"
+#include "agents/row_tasks.hpp"
 #include "env/batch.hpp"
 #include "env/rng.hpp"
 
@@ -31,6 +34,11 @@ class Linear {
   void backward(const RowMatrix& dy, RowMatrix& dx) const;
   // dW += xᵀ·dy, db += Σ_rows dy, for the input x the output gradient dy belongs to.
   void gradient(const RowMatrix& x, const RowMatrix& dy);
+
+  // y.rows(r) = x.rows(r)·W + b.
+  void forward_rows(const RowMatrix& x, RowMatrix& y, IndexRange rows) const;
+  // dW[:, c] += xᵀ·dy[:, c], db[c] += Σ_rows dy[:, c], for the output columns c.
+  void gradient_columns(const RowMatrix& x, const RowMatrix& dy, IndexRange columns);
 
   // "<prefix>.weight" and "<prefix>.bias".
   std::vector<ParamRef> parameters(const std::string& prefix);

@@ -29,8 +29,8 @@ class MlpAgent final : public Agent {
   }
 
  private:
-  void forward_impl(const Batch& obs, Batch& logits) override { mlp_.forward(obs.data, logits.data); }
-  void backward_impl(const Batch& obs, const Batch& dlogits) override { mlp_.backward(obs.data, dlogits.data); }
+  void forward_impl(const Batch& obs, Batch& logits) override { mlp_.forward(obs.data, logits.data, workers()); }
+  void backward_impl(const Batch& obs, const Batch& dlogits) override { mlp_.backward(obs.data, dlogits.data, workers()); }
 
   Mlp mlp_;
 };

@@ -30,24 +30,41 @@ MoeAgent::MoeAgent(const AgentDims& dims, const AgentOptions& options, std::uint
 }
 
 void MoeAgent::forward_impl(const Batch& obs, Batch& logits) {
+  const Eigen::Index rows = obs.data.rows();
+  const int chunks = range_count(rows, row_chunk);
   gate_layer_.forward(obs.data, gate_scores_);
   Softmax::forward(gate_scores_, gate_);
+  for (std::size_t i = 0; i < experts_.size(); ++i) experts_[i].resize(rows, expert_out_[i]);
+  run_tasks(workers(), experts() * chunks, [&](int task) {
+    const auto i = static_cast<std::size_t>(task / chunks);
+    experts_[i].forward_rows(obs.data, expert_out_[i], range_at(task % chunks, rows, row_chunk));
+  });
   logits.data.setZero();
-  for (std::size_t i = 0; i < experts_.size(); ++i) {
-    experts_[i].forward(obs.data, expert_out_[i]);
+  for (std::size_t i = 0; i < experts_.size(); ++i)
     logits.data += gate_.col(static_cast<Eigen::Index>(i)).asDiagonal() * expert_out_[i];
-  }
 }
 
 void MoeAgent::backward_impl(const Batch& obs, const Batch& dlogits) {
+  const Eigen::Index rows = obs.data.rows();
+  const int chunks = range_count(rows, row_chunk);
   grad_gate_.resize(gate_.rows(), gate_.cols());
+  grad_expert_.resize(experts_.size());
   for (std::size_t i = 0; i < experts_.size(); ++i) {
     const auto col = static_cast<Eigen::Index>(i);
     // df/dg_i = expert_i(v), so dL/dg_i = <dL/df, expert_i(v)> per waypoint.
     grad_gate_.col(col) = (dlogits.data.array() * expert_out_[i].array()).rowwise().sum();
-    grad_expert_.noalias() = gate_.col(col).asDiagonal() * dlogits.data;
-    experts_[i].backward(obs.data, grad_expert_);
+    grad_expert_[i].noalias() = gate_.col(col).asDiagonal() * dlogits.data;
   }
+  run_tasks(workers(), experts() * chunks, [&](int task) {
+    const auto i = static_cast<std::size_t>(task / chunks);
+    experts_[i].backward_rows(grad_expert_[i], range_at(task % chunks, rows, row_chunk));
+  });
+  // Every expert has the same number of gradient blocks.
+  const int blocks = experts_.front().gradient_tasks();
+  run_tasks(workers(), experts() * blocks, [&](int task) {
+    const auto i = static_cast<std::size_t>(task / blocks);
+    experts_[i].gradient_task(obs.data, grad_expert_[i], task % blocks);
+  });
   Softmax::backward(gate_, grad_gate_, grad_gate_);
   gate_layer_.gradient(obs.data, grad_gate_);
 }

@@ -7,6 +7,8 @@
 // so which expert speaks depends on where the waypoint is; the authors' code
 // mixes its heads with learned constants instead, which is one MLP in disguise.
 // obs (M, N, F) -> logits (M, N, K) for any N. Make it with make_agent("moe", …).
+// With a pool, the experts' row chunks and gradient blocks form one parallel
+// loop each for forward and backward (3 experts balance on 2 cores).
 #pragma once
 
 #include <cstdint>
@@ -36,7 +38,7 @@ class MoeAgent final : public Agent {
   RowMatrix gate_scores_, gate_;      // (M·N)×n_h, before and after the softmax
   std::vector<RowMatrix> expert_out_;  // n_h × (M·N)×K
   RowMatrix grad_gate_;               // (M·N)×n_h: dL/dg, then dL/d(gate scores)
-  RowMatrix grad_expert_;             // (M·N)×K: dL/d expert_i(v) = g_i(v) · dL/df(v)
+  std::vector<RowMatrix> grad_expert_;  // n_h × (M·N)×K: dL/d expert_i(v) = g_i(v) · dL/df(v)
 };
 
 }  // namespace mrta

@@ -3,7 +3,8 @@
 // BM_TrainStep/<agent>: one REINFORCE update at N=50, K=3, batch 32 with the
 // default planner (sample, plan 96 tours, Rc, backward, Adam), on all cores.
 // Target: >= 100 steps/s for mlp and moe (the authors' PyTorch code: 0.45).
-// BM_AgentForwardBackward/<agent>: forward + backward at M=32, N=100, K=3.
+// BM_AgentForwardBackward/<agent>/<threads>: forward + backward at M=32, N=100,
+// K=3, on the caller's thread alone (1) or a pool of 2.
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
 #include <benchmark/benchmark.h>
@@ -35,6 +36,9 @@ BENCHMARK(BM_TrainStep)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRea
 void BM_AgentForwardBackward(benchmark::State& state) {
   const std::string name = agents[static_cast<std::size_t>(state.range(0))];
   auto agent = mrta::make_agent(name, {2, 3}, {}, 1);
+  const int threads = static_cast<int>(state.range(1));
+  mrta::WorkerPool pool(threads);
+  if (threads > 1) agent->set_workers(&pool);
   mrta::Batch obs(32, 100, 2);
   mrta::Pcg64 rng(1);
   obs.data = mrta::uniform_points(3200, rng);
@@ -47,7 +51,7 @@ void BM_AgentForwardBackward(benchmark::State& state) {
   }
   state.SetLabel(name);
 }
-BENCHMARK(BM_AgentForwardBackward)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AgentForwardBackward)->ArgsProduct({{0, 1}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_GreedySolve(benchmark::State& state) {
   const std::string name = agents[static_cast<std::size_t>(state.range(0))];

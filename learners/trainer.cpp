@@ -153,10 +153,12 @@ fs::path latest_agent_checkpoint(const fs::path& dir) {
 
 Trainer::Trainer(TrainDef def)
     : def_((check(def), std::move(def))),
+      agent_workers_(def_.threads),
       agent_(make_agent(def_.agent, {2, def_.problem.robots}, def_.agent_options, derive_seed(def_.seed, 0))),
       env_(env_def(def_, def_.batch)),
       validation_env_(env_def(def_, def_.validation_size)),
       adam_(std::make_unique<Adam>(agent_->parameters(), def_.adam)) {
+  agent_->set_workers(&agent_workers_);
   // kmeans on the validation set, once: the bar the learned policy is measured against.
   kmeans_ = evaluate_allocator(*make_allocator("kmeans"));
 }

@@ -61,6 +61,7 @@ class Trainer {
 
  private:
   TrainDef def_;
+  WorkerPool agent_workers_;  // the agent's forward and backward; declared first, so it outlives the agent
   std::unique_ptr<Agent> agent_;
   TaskAllocationEnv env_, validation_env_;
   std::unique_ptr<Adam> adam_;

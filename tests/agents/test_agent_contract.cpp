@@ -8,6 +8,7 @@
 #include "agent_testing.hpp"
 #include "agents/checkpoint.hpp"
 #include "agents/registry.hpp"
+#include "agents/row_tasks.hpp"
 #include "env/error.hpp"
 #include "test_support.hpp"
 
@@ -42,6 +43,49 @@ TEST_P(AgentContract, GradientsOfEveryParameterMatchFiniteDifferences) {
       const RowMatrix analytic = *p.grad;
       test::expect_gradient("seed " + std::to_string(seed) + ": " + p.name, *p.value, analytic, loss);
     }
+  }
+}
+
+TEST_P(AgentContract, GradientsMatchFiniteDifferencesAcrossRowChunks) {
+  // 3·100 = 300 rows: two of the fixed row chunks agents split their work into.
+  const auto agent = make(3, 4);
+  Pcg64 rng(104);
+  for (const ParamRef& p : agent->parameters()) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
+  const Batch obs = test::random_observation(3, 100, 2, rng);
+  ASSERT_GT(obs.data.rows(), row_chunk);
+  Batch r(3, 100, 3);
+  r.data = test::random_matrix(300, 3, rng);
+  auto loss = [&] { return test::weighted_sum(agent->forward(obs).data, r.data); };
+  agent->zero_grad();
+  agent->forward(obs);
+  agent->backward(r);
+  for (const ParamRef& p : agent->parameters()) {
+    const RowMatrix analytic = *p.grad;
+    test::expect_gradient(p.name, *p.value, analytic, loss);
+  }
+}
+
+TEST_P(AgentContract, SameBitsWithoutAPoolAndOnAnyNumberOfThreads) {
+  // Default sizes: several row chunks and several column blocks per layer.
+  Pcg64 rng(7);
+  const Batch obs = test::random_observation(5, 90, 2, rng);
+  Batch r(5, 90, 4);
+  r.data = test::random_matrix(450, 4, rng);
+  auto run = [&](WorkerPool* pool) {
+    auto agent = make_agent(GetParam(), {2, 4}, {}, 11);
+    agent->set_workers(pool);
+    std::vector<RowMatrix> out{agent->forward(obs).data};
+    agent->backward(r);
+    for (const ParamRef& p : agent->parameters()) out.push_back(*p.grad);
+    return out;
+  };
+  const auto alone = run(nullptr);
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    const auto pooled = run(&pool);
+    ASSERT_EQ(pooled.size(), alone.size());
+    for (std::size_t i = 0; i < alone.size(); ++i)
+      EXPECT_TRUE(pooled[i] == alone[i]) << threads << " threads, output " << i << " (0 = logits, then gradients)";
   }
 }
 
