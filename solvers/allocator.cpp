@@ -29,6 +29,25 @@ std::vector<std::vector<int>> Allocator::candidates(const Points& points, const 
   return result;
 }
 
+std::optional<Plan> Allocator::plan(const Points&, const DistanceMatrix&, const ProblemDef&, std::uint64_t) {
+  return std::nullopt;
+}
+
+std::vector<int> PlanningAllocator::allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) {
+  if (problem.depot == DepotKind::starts)
+    throw Error("allocator '" + std::string(name()) +
+                "' plans on the robots' starts, which an allocation of waypoints alone does not have; use mrta solve");
+  const auto plan = this->plan(points, DistanceMatrix(points), problem, seed);
+  return labels_of(*plan, static_cast<int>(points.rows()));
+}
+
+std::vector<int> labels_of(const Plan& plan, int waypoints) {
+  std::vector<int> labels(static_cast<std::size_t>(waypoints), -1);
+  for (std::size_t robot = 0; robot < plan.routes.size(); ++robot)
+    for (int stop : plan.routes[robot]) labels[static_cast<std::size_t>(stop)] = static_cast<int>(robot);
+  return labels;
+}
+
 std::unique_ptr<Allocator> make_allocator(std::string_view name) {
   const auto& factories = registry();
   if (auto it = factories.find(name); it != factories.end()) return it->second();

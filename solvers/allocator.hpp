@@ -5,12 +5,15 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "env/distance.hpp"
 #include "env/instance.hpp"
 #include "env/problem.hpp"
+#include "env/routing.hpp"
 
 namespace mrta {
 
@@ -28,7 +31,29 @@ class Allocator {
   // with seeds derive_seed(seed, i); a learned policy samples from itself instead.
   virtual std::vector<std::vector<int>> candidates(const Points& points, const ProblemDef& problem,
                                                    std::uint64_t seed, int count);
+
+  // Allocators that plan while they allocate (search, exact-mtsp) return the
+  // whole plan here, scored on the instance's own distances `dist` (waypoints,
+  // then the K starts for DepotKind::starts); solve() then takes it as it is.
+  // points: the same waypoints in the unit square. The default returns nothing,
+  // and solve() plans allocate()'s labels with its planner.
+  virtual std::optional<Plan> plan(const Points& points, const DistanceMatrix& dist, const ProblemDef& problem,
+                                   std::uint64_t seed);
 };
+
+// Base of the allocators that build whole plans: allocate() is plan() on the
+// Euclidean distances of the unit-square points, for callers without an
+// instance (training's validation). Robots' own starts are not in `points`, so
+// there DepotKind::starts is an mrta::Error; solve() passes them in `dist`.
+class PlanningAllocator : public Allocator {
+ public:
+  std::vector<int> allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) override;
+  std::optional<Plan> plan(const Points& points, const DistanceMatrix& dist, const ProblemDef& problem,
+                           std::uint64_t seed) override = 0;
+};
+
+// Labels (length N, -1 for a shared depot) of a plan's routes.
+std::vector<int> labels_of(const Plan& plan, int waypoints);
 
 // Registered: "random", "kmeans". Unknown name: mrta::Error listing the known ones.
 std::unique_ptr<Allocator> make_allocator(std::string_view name);

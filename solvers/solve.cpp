@@ -29,7 +29,11 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
 
   Solution solution;
   const auto start = std::chrono::steady_clock::now();
-  if (def.samples > 1) {
+  if (auto planned = allocator.plan(unit, dist, def.problem, def.seed)) {
+    // The allocator planned as it allocated (search, exact-mtsp): its plan stands.
+    solution.plan = std::move(*planned);
+    solution.labels = labels_of(solution.plan, instance.size());
+  } else if (def.samples > 1) {
     Plan plan;
     bool first = true;
     for (auto& labels : allocator.candidates(unit, def.problem, def.seed, def.samples)) {
