@@ -56,11 +56,17 @@ target_compile_definitions(mrta_core PRIVATE MRTA_DEFAULT_MODELS="${PROJECT_SOUR
 target_link_libraries(mrta_core PUBLIC Eigen3::Eigen NLopt::nlopt box2d::box2d
                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
-# The subcommands live in a library of their own so tests can call them without a process.
-file(GLOB MRTA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
+# The subcommands live in a library of their own so tests can call them without
+# a process; `mrta bench`'s suites (benchmarks/suite/) are part of it.
+file(GLOB MRTA_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp ${PROJECT_SOURCE_DIR}/benchmarks/suite/*.cpp)
 list(REMOVE_ITEM MRTA_CLI_SOURCES ${PROJECT_SOURCE_DIR}/cli/main.cpp)
 add_library(mrta_cli STATIC ${MRTA_CLI_SOURCES})
 target_link_libraries(mrta_cli PUBLIC mrta_core CLI11::CLI11 fmt::fmt)
+# `mrta bench` finds the TSPLIB files here unless --tsplib or MRTA_DATA says
+# otherwise, and records the build's instruction set with its results.
+get_filename_component(MRTA_DEFAULT_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+target_compile_definitions(mrta_cli PRIVATE MRTA_DEFAULT_DATA_DIR="${MRTA_DEFAULT_DATA_DIR}"
+                           MRTA_BUILD_ARCH="${mrta_arch}")
 add_executable(mrta ${PROJECT_SOURCE_DIR}/cli/main.cpp)
 target_link_libraries(mrta PRIVATE mrta_cli)
 

@@ -11,5 +11,7 @@ void add_generate(CLI::App& app);
 void add_solve(CLI::App& app);
 void add_train(CLI::App& app);
 void add_list(CLI::App& app);  // `planners`, `allocators`, `agents`
+void add_bench(CLI::App& app);  // `bench paper|timing|generalisation|minmax|classic`
+void add_plot(CLI::App& app);   // `plot curve|bench|routes`
 
 }  // namespace mrta::cli

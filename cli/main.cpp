@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   mrta::cli::add_solve(app);
   mrta::cli::add_train(app);
   mrta::cli::add_list(app);
+  mrta::cli::add_plot(app);
+  mrta::cli::add_bench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 // `mrta solve (--instance FILE | --random N --seed S) --robots K [--allocator NAME]
 //   [--planner NAME] [--objective sum|max] [--min-per-robot M] [--depot INDEX | --starts FILE]
-//   [--open] [--distance euclidean|tsplib] [--json] [--plot FILE.svg]`
+//   [--open] [--distance euclidean|tsplib] [--refine BUDGET] [--search-budget BUDGET]
+//   [--json] [--plot FILE.svg]`
 #include <fmt/format.h>
 
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "env/loaders.hpp"
 #include "learners/agent_allocator.hpp"
 #include "solvers/allocator.hpp"
+#include "solvers/search_allocator.hpp"
 #include "solvers/solve.hpp"
 
 namespace mrta::cli {
@@ -38,6 +40,8 @@ struct SolveArgs {
   std::string distance = "euclidean";
   int ils_iterations = PlannerOptions{}.ils_iterations;
   double ils_seconds = PlannerOptions{}.ils_seconds;
+  std::string refine;         // BUDGET of route-to-route search after the allocation: 500, 50ms, 2s
+  std::string search_budget;  // BUDGET of --allocator search (default: its 1000 rounds)
   bool json = false;
   std::string plot;
 };
@@ -78,6 +82,11 @@ std::string depot_name(const ProblemDef& problem) {
 
 nlohmann::json to_json(const Instance& instance, const SolveDef& def, const SolveArgs& args, const Solution& s) {
   nlohmann::json routes = nlohmann::json::array(), sizes = nlohmann::json::array();
+  auto rows = [](const Points& points) {
+    nlohmann::json list = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < points.rows(); ++i) list.push_back({points(i, 0), points(i, 1)});
+    return list;
+  };
   for (const auto& route : s.plan.routes) {
     routes.push_back(route);
     sizes.push_back(route.size());
@@ -93,6 +102,9 @@ nlohmann::json to_json(const Instance& instance, const SolveDef& def, const Solv
           {"open", def.problem.open},
           {"min_per_robot", def.problem.min_per_robot},
           {"seed", def.seed},
+          {"refine", args.refine.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.refine)},
+          {"coordinates", rows(instance.waypoints)},
+          {"starts", rows(instance.starts)},
           {"cost", s.plan.cost},
           {"routes", routes},
           {"route_lengths", s.plan.route_lengths},
@@ -147,6 +159,10 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--ils-iterations", args->ils_iterations, "ils planner: kicks per tour")->capture_default_str();
   cmd->add_option("--ils-seconds", args->ils_seconds, "ils planner: time budget per tour, 0 = none")
       ->capture_default_str();
+  cmd->add_option("--refine", args->refine,
+                  "Improve the plan by route-to-route search for BUDGET: rounds (500) or time (50ms, 2s)");
+  cmd->add_option("--search-budget", args->search_budget,
+                  "With --allocator search: its BUDGET, rounds or time (default: 1000 rounds)");
   cmd->add_flag("--json", args->json, "Print the plan as one JSON object");
   cmd->add_option("--plot", args->plot, "Write an SVG route map to this file");
 
@@ -163,17 +179,24 @@ void add_solve(CLI::App& app) {
     def.metric = parse_metric(args->distance);
     def.seed = args->seed;
     def.samples = args->samples;
+    if (!args->refine.empty()) def.refine = parse_search_budget(args->refine);
+    if (!args->search_budget.empty() && def.allocator != "search")
+      throw Error("solve: --search-budget is for --allocator search (to improve another allocator's plan: --refine)");
     Solution solution;
     if (!args->agent.empty()) {
       AgentAllocator allocator(resolve_agent(args->agent, default_models_dir()));
       def.allocator = args->agent;
+      solution = solve(instance, def, allocator);
+    } else if (!args->search_budget.empty()) {
+      SearchAllocator allocator(parse_search_budget(args->search_budget));
       solution = solve(instance, def, allocator);
     } else {
       solution = solve(instance, def);
     }
 
     if (!args->plot.empty()) {
-      const std::string title = fmt::format("{}: {} + {}, K={}, {} {:.2f}", instance.name, def.allocator, def.planner,
+      const std::string title = fmt::format("{}: {}{} + {}, K={}, {} {:.2f}", instance.name, def.allocator,
+                                            def.refine ? " + refine" : "", def.planner,
                                             def.problem.robots, to_string(def.problem.objective), solution.plan.cost);
       write_file_atomically(args->plot, route_map_svg(instance, def.problem, solution.plan, title));
     }

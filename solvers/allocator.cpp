@@ -6,8 +6,12 @@
 
 #include "env/error.hpp"
 #include "env/rng.hpp"
+#include "solvers/exact_mtsp.hpp"
 #include "solvers/kmeans_allocator.hpp"
+#include "solvers/mincut_allocator.hpp"
 #include "solvers/random_allocator.hpp"
+#include "solvers/spectral_allocator.hpp"
+#include "solvers/search_allocator.hpp"
 
 namespace mrta {
 
@@ -15,8 +19,12 @@ namespace {
 using Factory = std::function<std::unique_ptr<Allocator>()>;
 const std::map<std::string, Factory, std::less<>>& registry() {
   static const std::map<std::string, Factory, std::less<>> factories = {
+      {"exact-mtsp", [] { return std::make_unique<ExactMtspAllocator>(); }},
       {"kmeans", [] { return std::make_unique<KMeansAllocator>(); }},
+      {"mincut", [] { return std::make_unique<MinCutAllocator>(); }},
       {"random", [] { return std::make_unique<RandomAllocator>(); }},
+      {"spectral", [] { return std::make_unique<SpectralAllocator>(); }},
+      {"search", [] { return std::make_unique<SearchAllocator>(); }},
   };
   return factories;
 }

@@ -55,7 +55,7 @@ class PlanningAllocator : public Allocator {
 // Labels (length N, -1 for a shared depot) of a plan's routes.
 std::vector<int> labels_of(const Plan& plan, int waypoints);
 
-// Registered: "random", "kmeans". Unknown name: mrta::Error listing the known ones.
+// Registered: "random", "kmeans", "spectral", "mincut", "exact-mtsp". Unknown name: mrta::Error listing the known ones.
 std::unique_ptr<Allocator> make_allocator(std::string_view name);
 std::vector<std::string> allocator_names();
 

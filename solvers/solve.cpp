@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "env/rng.hpp"
 #include "solvers/allocator.hpp"
 
 namespace mrta {
@@ -50,6 +51,10 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
   } else {
     solution.labels = allocator.allocate(unit, def.problem, def.seed);
     router.route(dist, solution.labels, def.problem, def.seed, solution.plan);
+  }
+  if (def.refine) {
+    solution.plan = search_mtsp(unit, dist, def.problem, solution.plan, *def.refine, derive_seed(def.seed, 1));
+    solution.labels = labels_of(solution.plan, instance.size());
   }
   solution.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return solution;

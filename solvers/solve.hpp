@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "env/instance.hpp"
 #include "env/problem.hpp"
 #include "env/routing.hpp"
+#include "solvers/mtsp_search.hpp"
 #include "solvers/planner.hpp"
 
 namespace mrta {
@@ -23,6 +25,7 @@ struct SolveDef {
   Metric metric = Metric::euclidean;  // tsplib: the instance's EDGE_WEIGHT_TYPE rounding
   std::uint64_t seed = 0;             // seeds the allocator and the planner
   int samples = 0;                    // > 1: best of this many candidate allocations (lowest cost, non-degenerate first)
+  std::optional<SearchBudget> refine;  // then improve the plan by route-to-route search (solvers/mtsp_search.hpp)
 };
 
 struct Solution {

@@ -18,17 +18,18 @@ std::vector<int> counts_of(const std::vector<int>& labels, int k) {
 }
 }  // namespace
 
+// 16 waypoints at most: every registered allocator takes them (exact-mtsp's limit).
 TEST(Allocators, EveryRegisteredAllocatorGivesValidSeededLabels) {
   for (const auto& name : allocator_names()) {
     auto allocator = make_allocator(name);
     EXPECT_EQ(allocator->name(), name);
     for (std::uint64_t seed = 0; seed < 5; ++seed) {
-      const Points p = uniform_instance(40, seed).waypoints;
+      const Points p = uniform_instance(16, seed).waypoints;
       ProblemDef problem;
       problem.robots = 4;
       problem.min_per_robot = 3;
       const auto labels = allocator->allocate(p, problem, seed);
-      ASSERT_EQ(labels.size(), 40u);
+      ASSERT_EQ(labels.size(), 16u);
       const auto counts = counts_of(labels, 4);
       EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 3) << name;
       EXPECT_EQ(labels, make_allocator(name)->allocate(p, problem, seed)) << name << " is not seeded";
@@ -41,9 +42,9 @@ TEST(Allocators, SharedDepotIsNotAllocated) {
     ProblemDef problem;
     problem.depot = DepotKind::shared;
     problem.depot_index = 7;
-    const auto labels = make_allocator(name)->allocate(uniform_instance(20, 1).waypoints, problem, 1);
+    const auto labels = make_allocator(name)->allocate(uniform_instance(17, 1).waypoints, problem, 1);
     EXPECT_EQ(labels[7], -1) << name;
-    for (int i = 0; i < 20; ++i)
+    for (int i = 0; i < 17; ++i)
       if (i != 7) {
         EXPECT_GE(labels[i], 0) << name;
       }

@@ -1,0 +1,90 @@
+#include "benchmarks/suite/bench_runner.hpp"
+
+#include <memory>
+
+#include "learners/agent_allocator.hpp"
+#include "solvers/allocator.hpp"
+#include "solvers/search_allocator.hpp"
+
+namespace mrta::bench {
+
+namespace {
+
+// Each repetition of an agent is one draw from its policy, not the best of many.
+class PolicySample final : public Allocator {
+ public:
+  explicit PolicySample(std::unique_ptr<Agent> agent) : agent_(std::move(agent)) {}
+  std::string_view name() const override { return agent_.name(); }
+  std::vector<int> allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) override {
+    return std::move(agent_.candidates(points, problem, seed, 1).front());
+  }
+
+ private:
+  AgentAllocator agent_;
+};
+
+std::unique_ptr<Allocator> make_method_allocator(const Method& method) {
+  if (!method.agent.empty()) {
+    auto agent = resolve_agent(method.agent, default_models_dir());
+    if (method.sample) return std::make_unique<PolicySample>(std::move(agent));
+    return std::make_unique<AgentAllocator>(std::move(agent));
+  }
+  if (method.allocator == "search") return std::make_unique<SearchAllocator>(method.search);
+  return make_allocator(method.allocator);
+}
+
+std::string depot_name(const ProblemDef& problem) {
+  switch (problem.depot) {
+    case DepotKind::none: return "none";
+    case DepotKind::shared: return std::to_string(problem.depot_index);
+    case DepotKind::starts: return "starts";
+  }
+  return "none";
+}
+
+BenchRow row_of(const Cell& cell, const std::string& method) {
+  BenchRow row;
+  row.suite = cell.suite;
+  row.instance = cell.name;
+  row.waypoints = cell.waypoints;
+  row.robots = cell.problem.robots;
+  row.objective = std::string(to_string(cell.problem.objective));
+  row.depot = depot_name(cell.problem);
+  row.distance = cell.metric == Metric::tsplib ? "tsplib" : "euclidean";
+  row.method = method;
+  return row;
+}
+
+}  // namespace
+
+std::vector<Solution> run_method(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool) {
+  // One allocator per worker: agents keep activations, allocators scratch.
+  std::vector<std::unique_ptr<Allocator>> allocators(static_cast<std::size_t>(pool.workers()));
+  std::vector<Solution> solutions(static_cast<std::size_t>(repetitions));
+  pool.run(repetitions, [&](int r, int worker) {
+    auto& allocator = allocators[static_cast<std::size_t>(worker)];
+    if (!allocator) allocator = make_method_allocator(method);
+    SolveDef def;
+    def.problem = cell.problem;
+    def.metric = cell.metric;
+    def.seed = static_cast<std::uint64_t>(r);
+    def.refine = method.refine;
+    solutions[static_cast<std::size_t>(r)] = solve(cell.instance(r), def, *allocator);
+  });
+  return solutions;
+}
+
+BenchRow measure(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool) {
+  BenchRow row = row_of(cell, method.label);
+  summarise(run_method(cell, method, repetitions, pool), row);
+  return row;
+}
+
+BenchRow published_row(const Cell& cell, const std::string& method, double cost) {
+  BenchRow row = row_of(cell, method);
+  row.source = "published";
+  row.mean_cost = cost;
+  return row;
+}
+
+}  // namespace mrta::bench

@@ -1,0 +1,50 @@
+// Measures one method on one benchmark cell over repetitions, on a pool of
+// threads with results in repetition order, so a table does not depend on
+// the thread count (times do, a little: Table II's timings run on one thread).
+//
+// A repetition r is solve() with seed r for a baseline; for an agent it is
+// one sample of its policy (seed r), or its greedy allocation; `search` and
+// `+refine` rows take their budget from the method.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "benchmarks/suite/bench_table.hpp"
+#include "env/instance.hpp"
+#include "env/parallel.hpp"
+#include "solvers/solve.hpp"
+
+namespace mrta::bench {
+
+struct Method {
+  std::string label;                   // the row's method column
+  std::string allocator;               // a registered allocator, or empty for an agent
+  std::string agent;                   // agent spec: checkpoint, run folder or shipped model name
+  bool sample = true;                  // agent: each repetition one policy sample; false: greedy
+  std::optional<SearchBudget> refine;  // then route-to-route search with this budget
+  SearchBudget search{1000, 0.0};      // allocator "search": its own budget
+};
+
+// What is solved: an instance per repetition (one fixed instance, or a seeded
+// generated one per repetition) under one problem and metric.
+struct Cell {
+  std::string suite, name;             // name: the instance column ("kroA100", "uniform N=50")
+  std::function<Instance(int repetition)> instance;
+  int waypoints = 0;
+  ProblemDef problem;
+  Metric metric = Metric::euclidean;
+};
+
+// Solutions of `repetitions` repetitions, in order. Bad method or cell: mrta::Error.
+std::vector<Solution> run_method(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool);
+
+// run_method summarised into a row of the table.
+BenchRow measure(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool);
+
+// A row quoting a published value for the cell.
+BenchRow published_row(const Cell& cell, const std::string& method, double cost);
+
+}  // namespace mrta::bench

@@ -1,0 +1,268 @@
+#include "benchmarks/suite/suites.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "benchmarks/suite/bench_runner.hpp"
+#include "benchmarks/suite/published.hpp"
+#include "env/error.hpp"
+#include "env/generators.hpp"
+#include "env/loaders.hpp"
+#include "learners/agent_allocator.hpp"
+
+namespace mrta::bench {
+
+namespace {
+
+const std::vector<std::string> baselines = {"random", "kmeans", "spectral", "mincut"};
+
+// One cell of a suite and everything measured or quoted in it.
+struct CellPlan {
+  Cell cell;
+  std::vector<Method> methods;
+  int repetitions = 0;
+  bool search_reference = true;       // a `search` row first; the others' gaps are to it
+  bool single_thread = false;         // timing rows: one allocate-and-plan at a time
+  std::string reference_name;
+  std::optional<double> reference_cost;
+  std::vector<Published> published;   // quoted rows after the measured ones
+  std::optional<double> published_seconds;  // Table II: the paper's time for this cell
+};
+
+Instance tsplib_instance(const SuiteDef& def, const std::string& name) {
+  const auto path = def.tsplib / (name + ".tsp");
+  if (!std::filesystem::exists(path))
+    throw Error("bench: TSPLIB file " + path.string() + " not found (pass --tsplib DIR or set MRTA_DATA)");
+  return load_instance(path);
+}
+
+Cell fixed_cell(const std::string& suite, const Instance& instance, ProblemDef problem, Metric metric) {
+  Cell cell;
+  cell.suite = suite;
+  cell.name = instance.name;
+  cell.waypoints = instance.size();
+  cell.instance = [instance](int) { return instance; };
+  cell.problem = problem;
+  cell.metric = metric;
+  return cell;
+}
+
+Cell uniform_cell(const std::string& suite, int waypoints, ProblemDef problem) {
+  Cell cell;
+  cell.suite = suite;
+  cell.name = fmt::format("uniform N={}", waypoints);
+  cell.waypoints = waypoints;
+  cell.instance = [waypoints](int r) { return uniform_instance(waypoints, static_cast<std::uint64_t>(r)); };
+  cell.problem = problem;
+  return cell;
+}
+
+ProblemDef problem_of(int robots, Objective objective, bool shared_depot) {
+  ProblemDef problem;
+  problem.robots = robots;
+  problem.objective = objective;
+  if (shared_depot) {
+    problem.depot = DepotKind::shared;
+    problem.depot_index = 0;  // TSPLIB node 1
+  }
+  return problem;
+}
+
+int robots_of_agent(const std::string& spec) { return resolve_agent(spec, default_models_dir())->dims().robots; }
+
+// The agents for a cell with K robots: shipped moe models trained at each of
+// `trained_at` waypoints (when present), then the user's agents of that K.
+std::vector<std::string> agents_for(const SuiteDef& def, int robots, const std::vector<int>& trained_at) {
+  std::vector<std::string> specs;
+  if (def.shipped)
+    for (int n : trained_at) {
+      const std::string name = fmt::format("moe-n{}-k{}", n, robots);
+      if (std::filesystem::exists(default_models_dir() / (name + ".agent"))) specs.push_back(name);
+    }
+  for (const auto& spec : def.agents)
+    if (robots_of_agent(spec) == robots) specs.push_back(spec);
+  return specs;
+}
+
+std::string agent_label(const std::string& spec) { return std::filesystem::path(spec).stem().string(); }
+
+// Every baseline and agent, each alone and (with refine) followed by search.
+std::vector<Method> methods_for(const SuiteDef& def, const std::vector<std::string>& agents, bool refine) {
+  std::vector<Method> plain;
+  for (const auto& name : baselines) plain.push_back({name, name});
+  for (const auto& spec : agents) plain.push_back({agent_label(spec), "", spec});
+  std::vector<Method> all;
+  for (const Method& m : plain) {
+    all.push_back(m);
+    if (refine) {
+      Method refined = m;
+      refined.label += "+refine";
+      refined.refine = def.refine;
+      all.push_back(refined);
+    }
+  }
+  return all;
+}
+
+int repetitions_or(const SuiteDef& def, int fallback) {
+  if (def.quick) return 2;
+  return def.repetitions > 0 ? def.repetitions : fallback;
+}
+
+std::vector<CellPlan> paper_plans(const SuiteDef& def) {
+  std::vector<CellPlan> plans;
+  const std::vector<std::string> instances = def.quick ? std::vector<std::string>{"kroA100"} : paper_instances;
+  const std::vector<int> fleet = def.quick ? std::vector<int>{3} : std::vector<int>{3, 4, 5};
+  for (int k : fleet)
+    for (const auto& name : instances) {
+      CellPlan plan;
+      plan.cell = fixed_cell("paper", tsplib_instance(def, name), problem_of(k, Objective::sum, false), Metric::euclidean);
+      plan.methods = methods_for(def, agents_for(def, k, {100}), true);
+      plan.repetitions = repetitions_or(def, 65);
+      plan.reference_name = "CPLEX";
+      plan.reference_cost = paper_cplex(name, k);
+      if (plan.reference_cost) plan.published.push_back({"CPLEX (paper)", *plan.reference_cost});
+      if (auto v = paper_ours(name, k)) plan.published.push_back({"Ours (paper Table I)", *v});
+      if (auto v = paper_moe_means(name, k)) plan.published.push_back({"MoE (paper Table III)", *v});
+      plans.push_back(std::move(plan));
+    }
+  // Table II: one allocate-and-plan, timed alone.
+  const std::vector<std::pair<int, int>> timing =
+      def.quick ? std::vector<std::pair<int, int>>{{15, 3}} : std::vector<std::pair<int, int>>{{35, 5}, {15, 3}};
+  for (auto [n, k] : timing) {
+    CellPlan plan;
+    plan.cell = uniform_cell("paper-timing", n, problem_of(k, Objective::sum, false));
+    plan.methods = methods_for(def, agents_for(def, k, {50}), false);
+    plan.repetitions = repetitions_or(def, 65);
+    plan.search_reference = false;
+    plan.single_thread = true;
+    plan.published_seconds = n == 35 ? 0.23 : 0.11;
+    plans.push_back(std::move(plan));
+  }
+  return plans;
+}
+
+std::vector<CellPlan> generalisation_plans(const SuiteDef& def) {
+  std::vector<CellPlan> plans;
+  const std::vector<int> sizes = def.quick ? std::vector<int>{50, 100} : std::vector<int>{50, 100, 150, 300};
+  for (int n : sizes) {
+    CellPlan plan;
+    plan.cell = uniform_cell("generalisation", n, problem_of(3, Objective::sum, false));
+    plan.methods.push_back({"kmeans", "kmeans"});
+    for (const auto& spec : agents_for(def, 3, {50, 100})) {
+      Method greedy{agent_label(spec) + " (greedy)", "", spec};
+      greedy.sample = false;
+      plan.methods.push_back(greedy);
+    }
+    plan.repetitions = repetitions_or(def, 20);
+    plans.push_back(std::move(plan));
+  }
+  return plans;
+}
+
+std::vector<CellPlan> minmax_plans(const SuiteDef& def) {
+  std::vector<CellPlan> plans;
+  const std::vector<std::string> instances = def.quick ? std::vector<std::string>{"eil51"}
+                                                       : std::vector<std::string>{"eil51", "berlin52"};
+  const std::vector<int> fleet = def.quick ? std::vector<int>{3} : std::vector<int>{2, 3, 5, 7};
+  for (const auto& name : instances)
+    for (int k : fleet) {
+      CellPlan plan;
+      plan.cell = fixed_cell("minmax", tsplib_instance(def, name), problem_of(k, Objective::max, true), Metric::euclidean);
+      plan.methods = methods_for(def, agents_for(def, k, {50}), true);
+      plan.repetitions = repetitions_or(def, 65);
+      plan.reference_name = "best known";
+      plan.reference_cost = minmax_best_known(name, k);
+      plan.published = minmax_published(name, k);
+      plans.push_back(std::move(plan));
+    }
+  if (def.quick) return plans;
+  for (int k : {3, 4, 5})
+    for (const auto& name : paper_instances) {
+      CellPlan plan;
+      plan.cell = fixed_cell("minmax-free", tsplib_instance(def, name), problem_of(k, Objective::max, false),
+                             Metric::euclidean);
+      plan.methods = methods_for(def, agents_for(def, k, {100}), true);
+      plan.repetitions = repetitions_or(def, 65);
+      plans.push_back(std::move(plan));
+    }
+  return plans;
+}
+
+std::vector<CellPlan> classic_plans(const SuiteDef& def) {
+  std::vector<CellPlan> plans;
+  const std::vector<std::string> instances = def.quick ? std::vector<std::string>{"kroA100"} : paper_instances;
+  const std::vector<int> fleet = def.quick ? std::vector<int>{3} : std::vector<int>{3, 5};
+  for (int k : fleet)
+    for (const auto& name : instances) {
+      CellPlan plan;
+      plan.cell = fixed_cell("classic", tsplib_instance(def, name), problem_of(k, Objective::sum, true), Metric::tsplib);
+      plan.methods = methods_for(def, agents_for(def, k, {100}), true);
+      plan.repetitions = repetitions_or(def, 65);
+      plan.reference_name = "LKH-3";
+      plan.reference_cost = classic_lkh3(name, k);
+      if (plan.reference_cost) plan.published.push_back({"LKH-3 (published)", *plan.reference_cost});
+      plans.push_back(std::move(plan));
+    }
+  return plans;
+}
+
+std::vector<CellPlan> plans_of(const std::string& name, const SuiteDef& def) {
+  if (name == "paper") return paper_plans(def);
+  if (name == "generalisation") return generalisation_plans(def);
+  if (name == "minmax") return minmax_plans(def);
+  if (name == "classic") return classic_plans(def);
+  std::string known;
+  for (const auto& s : suite_names) known += (known.empty() ? "" : ", ") + s;
+  throw Error("bench: unknown suite '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bool quiet) {
+  const auto plans = plans_of(name, def);
+  int total = 0, done = 0;
+  for (const auto& plan : plans) total += static_cast<int>(plan.methods.size()) + plan.search_reference;
+  Progress progress("bench " + name, total, stderr, quiet);
+  WorkerPool pool(def.threads), alone(1);
+  std::vector<BenchRow> rows;
+  for (const CellPlan& plan : plans) {
+    WorkerPool& workers = plan.single_thread ? alone : pool;
+    auto advance = [&](const std::string& method) {
+      progress.update(++done, plan.cell.name + " K=" + std::to_string(plan.cell.problem.robots) + " " + method);
+    };
+    std::optional<double> search_best;
+    const std::size_t first = rows.size();
+    if (plan.search_reference) {
+      Method search{"search", "search"};
+      search.search = def.search;
+      // A fixed instance: the best of a few seeded runs. Generated instances:
+      // one run per instance, and the others' gaps are to its mean.
+      const bool fixed = plan.cell.suite != "generalisation";
+      BenchRow row = measure(plan.cell, search, fixed ? (def.quick ? 1 : def.search_runs) : plan.repetitions, workers);
+      search_best = fixed ? row.best_cost : row.mean_cost;
+      rows.push_back(row);
+      advance("search");
+    }
+    for (const Method& method : plan.methods) {
+      rows.push_back(measure(plan.cell, method, plan.repetitions, workers));
+      advance(method.label);
+    }
+    for (const Published& quoted : plan.published) rows.push_back(published_row(plan.cell, quoted.method, quoted.cost));
+    if (plan.published_seconds) {
+      BenchRow paper = published_row(plan.cell, "Ours (paper Table II)", 0.0);
+      paper.mean_seconds = *plan.published_seconds;
+      rows.push_back(paper);
+    }
+    for (std::size_t i = first; i < rows.size(); ++i) {
+      rows[i].search_best = search_best;
+      rows[i].reference_name = plan.reference_name;
+      rows[i].reference_cost = plan.reference_cost;
+    }
+  }
+  progress.finish(std::to_string(rows.size()) + " rows");
+  return rows;
+}
+
+}  // namespace mrta::bench

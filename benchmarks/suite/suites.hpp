@@ -1,0 +1,46 @@
+// The benchmark suites of `mrta bench`, each a list of table rows:
+//   paper          Tables I-III: kroA100, kroA150, kroB150, kroA200 x K = 3, 4, 5, min-sum,
+//                  free depots, real distances; every allocator and agent, each also
+//                  +refine, next to search's best, the paper's CPLEX, "Ours" and MoE values;
+//                  then Table II's timing (uniform N=35, K=5 and N=15, K=3).
+//   generalisation agents trained at N=50 and N=100 at N = 50, 100, 150, 300 (Fig. 4)
+//                  against kmeans and search on the same seeded instances.
+//   minmax         min-max mTSP, shared depot at node 1: eil51, berlin52 x K = 2, 3, 5, 7
+//                  next to the best-known and published values; depot-free max on the
+//                  paper's instances.
+//   classic        min-sum mTSP, shared depot at node 1, TSPLIB rounded distances, the
+//                  paper's instances x K = 3, 5, next to LKH-3.
+// --quick keeps one or two cells per suite, two repetitions and tiny search budgets:
+// a smoke test of the whole path in seconds, not a result.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "benchmarks/suite/bench_table.hpp"
+#include "learners/progress.hpp"
+#include "solvers/mtsp_search.hpp"
+
+namespace mrta::bench {
+
+struct SuiteDef {
+  int repetitions = 0;                 // 0: the suite's default (paper, minmax, classic 65; generalisation 20)
+  std::filesystem::path tsplib;        // folder with the .tsp files
+  std::vector<std::string> agents;     // --agent specs, added to the shipped models
+  bool shipped = true;                 // the shipped moe models whose K (and N) fit the cell
+  bool quick = false;
+  SearchBudget refine{20, 0.0};        // budget of each +refine row's search
+  SearchBudget search{1000, 0.0};      // budget of each run of the search reference
+  int search_runs = 3;                 // seeded runs of the search reference; its best is the bar
+  int threads = 0;                     // 0: all cores
+};
+
+inline const std::vector<std::string> suite_names = {"paper", "generalisation", "minmax", "classic"};
+
+// Runs suite `name` (unknown: mrta::Error listing suite_names). A missing
+// TSPLIB file is an mrta::Error naming it. Progress with an ETA goes to stderr
+// unless quiet.
+std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bool quiet);
+
+}  // namespace mrta::bench

@@ -1,0 +1,126 @@
+// `mrta bench paper|generalisation|minmax|classic [--repetitions R] [--tsplib DIR]
+//   [--agent SPEC]... [--no-shipped] [--quick] [--refine BUDGET] [--search-budget BUDGET]
+//   [--search-runs N] [--threads T] [--out DIR] [--quiet]`
+// Prints the suite's Markdown table and writes DIR/<suite>.csv and DIR/<suite>.md,
+// the latter headed by the command, the date, the machine and the build.
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "benchmarks/suite/suites.hpp"
+#include "cli/commands.hpp"
+#include "env/atomic_file.hpp"
+#include "env/error.hpp"
+
+namespace mrta::cli {
+
+namespace {
+
+struct BenchArgs {
+  std::string suite;
+  int repetitions = 0;
+  std::string tsplib;
+  std::vector<std::string> agents;
+  bool no_shipped = false;
+  bool quick = false;
+  std::string refine = "20";
+  std::string search_budget = "1000";
+  int search_runs = 3;
+  int threads = 0;
+  std::string out = "bench-results";
+  bool quiet = false;
+};
+
+std::filesystem::path tsplib_dir(const BenchArgs& args) {
+  if (!args.tsplib.empty()) return args.tsplib;
+  if (const char* data = std::getenv("MRTA_DATA"); data && *data) return std::filesystem::path(data) / "tsplib";
+  return std::filesystem::path(MRTA_DEFAULT_DATA_DIR) / "tsplib";
+}
+
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.starts_with("model name"))
+      if (const auto colon = line.find(':'); colon != std::string::npos) return line.substr(colon + 2);
+  return "unknown CPU";
+}
+
+// The command as it could be typed again: every setting, defaults included.
+std::string command_line(const BenchArgs& args) {
+  std::string line = fmt::format("mrta bench {} --repetitions {} --refine {} --search-budget {} --search-runs {}",
+                                 args.suite, args.repetitions, args.refine, args.search_budget, args.search_runs);
+  for (const auto& agent : args.agents) line += " --agent " + agent;
+  if (args.no_shipped) line += " --no-shipped";
+  if (args.quick) line += " --quick";
+  return line;
+}
+
+std::string provenance(const BenchArgs& args) {
+  const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  return fmt::format(
+      "# mrta bench {}\n\n"
+      "- command: `{}`{}\n- date: {:%Y-%m-%d %H:%M} UTC\n- machine: {}, {} hardware threads\n"
+      "- build: GCC {}, -march={}\n\n"
+      "Costs in the instance's distance units; time is one allocate-and-plan (with refine: and the search). "
+      "Route sizes are per robot, largest tour first. *Italic* rows are quoted from the literature.\n\n",
+      args.suite, command_line(args), args.quick ? " (quick: a smoke test, not a result)" : "", fmt::gmtime(now),
+      cpu_model(), std::thread::hardware_concurrency(), __VERSION__, MRTA_BUILD_ARCH);
+}
+
+}  // namespace
+
+void add_bench(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  auto* cmd = app.add_subcommand("bench", "Run a benchmark suite and write its table (Markdown, CSV)");
+  cmd->add_option("suite", args->suite, "paper, generalisation, minmax or classic")->required();
+  cmd->add_option("--repetitions", args->repetitions,
+                  "Seeds per baseline and policy samples per agent (0: the suite's default, 65 or 20)")
+      ->capture_default_str();
+  cmd->add_option("--tsplib", args->tsplib, "Folder of the TSPLIB .tsp files (default: $MRTA_DATA/tsplib)");
+  cmd->add_option("--agent", args->agents, "Also measure this agent (checkpoint, run folder, shipped name); repeatable");
+  cmd->add_flag("--no-shipped", args->no_shipped, "Leave out the shipped moe models");
+  cmd->add_flag("--quick", args->quick, "One or two cells, 2 repetitions, tiny budgets: a smoke test");
+  cmd->add_option("--refine", args->refine, "Search budget of each +refine row: rounds or time")->capture_default_str();
+  cmd->add_option("--search-budget", args->search_budget, "Budget of each run of the search reference")
+      ->capture_default_str();
+  cmd->add_option("--search-runs", args->search_runs, "Seeded runs of the search reference per cell; the best counts")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--threads", args->threads, "Threads for the repetitions, 0 = all cores (results do not depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Folder for <suite>.csv and <suite>.md")->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+
+  cmd->callback([args] {
+    bench::SuiteDef def;
+    def.repetitions = args->repetitions;
+    def.tsplib = tsplib_dir(*args);
+    def.agents = args->agents;
+    def.shipped = !args->no_shipped;
+    def.quick = args->quick;
+    def.threads = args->threads;
+    def.search_runs = args->search_runs;
+    if (args->quick) {
+      def.refine = {2, 0.0};
+      def.search = {10, 0.0};
+    } else {
+      def.refine = parse_search_budget(args->refine);
+      def.search = parse_search_budget(args->search_budget);
+    }
+    if (def.repetitions < 0) throw Error("bench: --repetitions must be 0 (the default) or more");
+    const auto rows = bench::run_suite(args->suite, def, args->quiet);
+    const std::string table = bench::bench_markdown(rows);
+    const std::filesystem::path out(args->out);
+    std::filesystem::create_directories(out);
+    write_file_atomically(out / (args->suite + ".csv"), bench::bench_csv(rows));
+    write_file_atomically(out / (args->suite + ".md"), provenance(*args) + table);
+    std::cout << table;
+  });
+}
+
+}  // namespace mrta::cli

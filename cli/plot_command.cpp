@@ -1,0 +1,259 @@
+// `mrta plot curve --metrics RUN[/metrics.csv] --out FILE.svg [--title T]`
+// `mrta plot bench --table FILE.csv --out FILE.svg [--title T]`
+// `mrta plot routes --plan PLAN.json --out FILE.svg [--instance FILE] [--title T]`
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/bar_chart.hpp"
+#include "cli/commands.hpp"
+#include "cli/route_map.hpp"
+#include "env/atomic_file.hpp"
+#include "env/error.hpp"
+#include "env/loaders.hpp"
+#include "env/text_parse.hpp"
+#include "learners/metrics.hpp"
+#include "learners/trainer.hpp"
+#include "learners/training_curve.hpp"
+
+namespace mrta::cli {
+
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct PlotArgs {
+  std::string input;     // --metrics, --table or --plan
+  std::string instance;  // plot routes --instance
+  std::string out;
+  std::string title;
+};
+
+// ---------------------------------------------------------------- curve
+
+void plot_curve(const PlotArgs& args) {
+  fs::path metrics = args.input;
+  if (fs::is_directory(metrics)) metrics /= "metrics.csv";
+  const std::vector<MetricsRow> rows = read_metrics_csv(metrics);
+  std::string title = args.title;
+  if (title.empty()) {
+    // The title `mrta train` gives its own curve.svg, when the run's config.json is beside the metrics.
+    const fs::path run = metrics.has_parent_path() ? metrics.parent_path() : fs::path(".");
+    try {
+      const TrainDef def = read_train_def(run / "config.json");
+      title = fmt::format("{} N={} K={} ({})", def.agent, def.waypoints, def.problem.robots,
+                          to_string(def.problem.objective));
+    } catch (const Error&) {
+      title = "training curve: " + fs::absolute(run).lexically_normal().filename().string();
+    }
+  }
+  // training_curve_svg writes its title as is.
+  write_file_atomically(args.out, training_curve_svg(rows, svg_escape(title)));
+  std::cout << fmt::format("{}: {} steps from {}\n", args.out, rows.size(), metrics.string());
+}
+
+// ---------------------------------------------------------------- bench
+
+void plot_bench(const PlotArgs& args) {
+  const std::vector<BarGroup> groups = read_bench_groups(args.input);
+  std::size_t bars = 0;
+  for (const auto& group : groups) bars += group.bars.size();
+  const std::string title =
+      args.title.empty() ? fs::path(args.input).stem().string() + ": mean cost per method" : args.title;
+  write_file_atomically(args.out, bar_chart_svg(title, "mean cost (tour length, instance units)", groups));
+  std::cout << fmt::format("{}: {} groups, {} bars from {}\n", args.out, groups.size(), bars, args.input);
+}
+
+// ---------------------------------------------------------------- routes
+
+struct PlanFile {
+  const std::string& source;
+  const json& document;
+
+  [[noreturn]] void fail(const std::string& problem) const { text::fail(source, 0, problem); }
+
+  const json& need(const char* key) const {
+    if (!document.contains(key)) fail(std::string("missing \"") + key + "\" (expected the output of `mrta solve --json`)");
+    return document[key];
+  }
+  std::string string(const char* key) const {
+    const json& v = need(key);
+    if (!v.is_string()) fail(std::string("\"") + key + "\" must be a string");
+    return v.get<std::string>();
+  }
+  long long integer(const char* key) const {
+    const json& v = need(key);
+    if (!v.is_number_integer()) fail(std::string("\"") + key + "\" must be a whole number");
+    return v.get<long long>();
+  }
+  double number(const char* key) const {
+    const json& v = need(key);
+    if (!v.is_number()) fail(std::string("\"") + key + "\" must be a number");
+    return v.get<double>();
+  }
+  Points points(const char* key) const {
+    const json& v = need(key);
+    if (!v.is_array()) fail(std::string("\"") + key + "\" must be an array of [x, y] pairs");
+    Points points(static_cast<Eigen::Index>(v.size()), 2);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const json& p = v[i];
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+        fail(fmt::format("{}[{}] is not an array of 2 numbers", key, i));
+      points.row(static_cast<Eigen::Index>(i)) << p[0].get<double>(), p[1].get<double>();
+    }
+    return points;
+  }
+};
+
+json read_json(const fs::path& path) {
+  const std::string content = text::read_file(path);
+  try {
+    return json::parse(content);
+  } catch (const json::exception& e) {
+    const std::string what = e.what();
+    const auto tag_end = what.find("] ");
+    text::fail(path.string(), 0, "invalid JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+  }
+}
+
+void plot_routes(const PlotArgs& args) {
+  const std::string source = args.input;
+  const json document = read_json(args.input);
+  if (!document.is_object()) text::fail(source, 0, "expected a JSON object (the output of `mrta solve --json`)");
+  const PlanFile plan{source, document};
+
+  ProblemDef problem;
+  const long long robots = plan.integer("robots");
+  if (robots < 1 || robots > 1'000'000) plan.fail(fmt::format("\"robots\" is {}, expected at least 1", robots));
+  problem.robots = static_cast<int>(robots);
+  try {
+    problem.objective = parse_objective(plan.string("objective"));
+  } catch (const Error& e) {
+    plan.fail(e.what());
+  }
+  const std::string depot = plan.string("depot");
+  long long depot_index = -1;
+  if (depot == "starts") {
+    problem.depot = DepotKind::starts;
+  } else if (depot != "none") {
+    if (text::parse_integer(depot, depot_index) != text::NumberStatus::ok || depot_index < 0)
+      plan.fail("\"depot\" is \"" + depot + "\", expected \"none\", \"starts\" or a waypoint index");
+    problem.depot = DepotKind::shared;
+  }
+  if (!plan.need("open").is_boolean()) plan.fail("\"open\" must be true or false");
+  problem.open = document["open"].get<bool>();
+  const long long min_per_robot = plan.integer("min_per_robot");
+  problem.min_per_robot = static_cast<int>(std::clamp<long long>(min_per_robot, -1, 1'000'000'000));
+
+  // The instance: the plan's own coordinates, or --instance FILE of the same size.
+  Instance instance;
+  if (!args.instance.empty()) {
+    instance = load_instance(args.instance);
+    const long long expected = document.contains("coordinates") ? static_cast<long long>(plan.points("coordinates").rows())
+                               : document.contains("waypoints") ? plan.integer("waypoints")
+                                                                : -1;
+    if (expected >= 0 && expected != instance.size())
+      plan.fail(fmt::format("the plan has {} waypoints but {} has {}", expected, args.instance, instance.size()));
+  } else {
+    if (!document.contains("coordinates"))
+      plan.fail("missing \"coordinates\" (a plan from an older `mrta solve`? pass --instance FILE)");
+    instance.name = plan.string("instance");
+    instance.waypoints = plan.points("coordinates");
+  }
+  if (problem.depot == DepotKind::starts && instance.starts.rows() == 0) instance.starts = plan.points("starts");
+  validate(instance, source);
+  const int n = instance.size();
+  if (problem.depot == DepotKind::shared) {
+    if (depot_index >= n) plan.fail(fmt::format("depot index {} is outside 0..{}", depot_index, n - 1));
+    problem.depot_index = static_cast<int>(depot_index);
+  }
+  validate(problem, n, static_cast<int>(instance.starts.rows()), source);
+
+  // The routes: every allocatable waypoint exactly once, the shared depot on none.
+  Plan result;
+  const json& routes = plan.need("routes");
+  if (!routes.is_array() || routes.size() != static_cast<std::size_t>(problem.robots))
+    plan.fail(fmt::format("\"routes\" must be a list of {} routes, one per robot", problem.robots));
+  std::vector<int> robot_of(n, -1);
+  for (std::size_t k = 0; k < routes.size(); ++k) {
+    if (!routes[k].is_array()) plan.fail(fmt::format("routes[{}] must be a list of waypoint indices", k));
+    std::vector<int> route;
+    for (std::size_t j = 0; j < routes[k].size(); ++j) {
+      const json& v = routes[k][j];
+      if (!v.is_number_integer()) plan.fail(fmt::format("routes[{}][{}] is not a whole number", k, j));
+      const long long node = v.get<long long>();
+      if (node < 0 || node >= n)
+        plan.fail(fmt::format("routes[{}][{}] = {} is outside the waypoints 0..{}", k, j, node, n - 1));
+      if (problem.depot == DepotKind::shared && node == problem.depot_index)
+        plan.fail(fmt::format("routes[{}] visits the depot {} as a waypoint", k, node));
+      if (robot_of[node] >= 0)
+        plan.fail(fmt::format("waypoint {} is on route {} and again on route {}", node, robot_of[node], k));
+      robot_of[node] = static_cast<int>(k);
+      route.push_back(static_cast<int>(node));
+    }
+    result.routes.push_back(std::move(route));
+  }
+  for (int node = 0; node < n; ++node)
+    if (robot_of[node] < 0 && !(problem.depot == DepotKind::shared && node == problem.depot_index))
+      plan.fail(fmt::format("waypoint {} is on no route", node));
+  const json& lengths = plan.need("route_lengths");
+  if (!lengths.is_array() || lengths.size() != routes.size())
+    plan.fail(fmt::format("\"route_lengths\" must be a list of {} numbers, one per route", routes.size()));
+  for (std::size_t k = 0; k < lengths.size(); ++k) {
+    if (!lengths[k].is_number()) plan.fail(fmt::format("route_lengths[{}] is not a number", k));
+    result.route_lengths.push_back(lengths[k].get<double>());
+  }
+  result.cost = plan.number("cost");
+  for (const auto& route : result.routes)
+    result.degenerate |= static_cast<int>(route.size()) < problem.min_per_robot;
+
+  std::string title = args.title;
+  if (title.empty()) {
+    const std::string name = plan.string("instance");
+    std::string method;
+    if (document.contains("allocator") && document["allocator"].is_string()) {
+      method = document["allocator"].get<std::string>();
+      if (document.contains("refine") && document["refine"].is_string()) method += " + refine";
+      if (document.contains("planner") && document["planner"].is_string())
+        method += " + " + document["planner"].get<std::string>();
+      method += ", ";
+    }
+    title = fmt::format("{}: {}K={}, {} {:.2f}", name, method, problem.robots, to_string(problem.objective),
+                        result.cost);
+  }
+  write_file_atomically(args.out, route_map_svg(instance, problem, result, title));
+  std::cout << fmt::format("{}: {} routes over {} waypoints from {}\n", args.out, result.routes.size(), n, source);
+}
+}  // namespace
+
+void add_plot(CLI::App& app) {
+  auto* plot = app.add_subcommand("plot", "Draw SVG pictures: a training curve, a bench table, a plan's routes");
+  plot->require_subcommand(1);
+
+  auto curve_args = std::make_shared<PlotArgs>();
+  auto* curve = plot->add_subcommand("curve", "Training curve (training, validation and kmeans cost per step) of a run");
+  curve->add_option("--metrics", curve_args->input, "A run's metrics.csv, or the run folder holding it")->required();
+  curve->add_option("--out", curve_args->out, "SVG file to write")->required();
+  curve->add_option("--title", curve_args->title, "Title (default: the run's agent, N, K and objective)");
+  curve->callback([curve_args] { plot_curve(*curve_args); });
+
+  auto bench_args = std::make_shared<PlotArgs>();
+  auto* bench = plot->add_subcommand(
+      "bench", "Grouped bar chart of a `mrta bench` table: mean cost per method for each instance and K");
+  bench->add_option("--table", bench_args->input, "The bench table (CSV)")->required();
+  bench->add_option("--out", bench_args->out, "SVG file to write")->required();
+  bench->add_option("--title", bench_args->title, "Title (default: the table's file name)");
+  bench->callback([bench_args] { plot_bench(*bench_args); });
+
+  auto routes_args = std::make_shared<PlotArgs>();
+  auto* routes = plot->add_subcommand("routes", "Route map of a plan printed by `mrta solve --json`");
+  routes->add_option("--plan", routes_args->input, "The plan (JSON from `mrta solve --json`)")->required();
+  routes->add_option("--out", routes_args->out, "SVG file to write")->required();
+  routes->add_option("--instance", routes_args->instance,
+                     "Take the waypoints from this instance file instead of the plan's \"coordinates\"");
+  routes->add_option("--title", routes_args->title, "Title (default: instance, method, K and cost)");
+  routes->callback([routes_args] { plot_routes(*routes_args); });
+}
+
+}  // namespace mrta::cli

@@ -1,0 +1,48 @@
+// Route-to-route local search for the whole multi-robot TSP: the reference
+// solver of the benchmarks (`--allocator search`) and `--refine`, which
+// improves any allocator's or agent's plan.
+//
+// Moves, all evaluated exactly on the distance matrix, first improvement:
+//   relocate  a waypoint next to one of its nearest neighbours in another tour;
+//   swap      two waypoints of different tours;
+//   2-opt*    exchange the tails of two tours (tours with an origin, or open ones);
+//   within a tour, the two-opt planner (2-opt + Or-opt) re-plans every tour a move touched.
+// Then iterated local search: each round kicks the best plan (a short segment
+// moved to another tour, or a whole tour emptied into the others down to one
+// waypoint, which is how the min-sum optimum's singleton tours appear), descends
+// again and keeps the result if it is better; after a run of rounds without
+// progress it restarts from a fresh seeded k-means allocation.
+//
+// Every objective (sum: total length; max: longest tour first, total second),
+// every depot kind, open tours, and min_per_robot: no move leaves a tour with
+// fewer waypoints than that (a degenerate starting plan is repaired first).
+// Costs are in the distance matrix's units. Deterministic for a seed under an
+// iteration budget; a time budget stops wherever the clock says.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "env/distance.hpp"
+#include "env/instance.hpp"
+#include "env/problem.hpp"
+#include "env/routing.hpp"
+
+namespace mrta {
+
+struct SearchBudget {
+  int rounds = 0;         // kick-and-descend rounds after the first descent; 0 = only the time limit
+  double seconds = 0.0;   // wall-clock limit; 0 = only the round limit
+};
+
+// "500" (rounds), "50ms", "2s", "1.5s". Anything else, zero or negative: mrta::Error naming `text`.
+SearchBudget parse_search_budget(std::string_view text);
+
+// Improves `start` (routes over the allocatable waypoints of `dist`: waypoints
+// 0..N-1, then the K starts for DepotKind::starts) and returns the best plan
+// found: never worse than `start` once `start` honours min_per_robot.
+// `points`: the N waypoints in the unit square, for the restarts' k-means.
+Plan search_mtsp(const Points& points, const DistanceMatrix& dist, const ProblemDef& problem, const Plan& start,
+                 SearchBudget budget, std::uint64_t seed);
+
+}  // namespace mrta

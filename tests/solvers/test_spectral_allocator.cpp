@@ -1,0 +1,200 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "env/error.hpp"
+#include "env/generators.hpp"
+#include "env/rng.hpp"
+#include "solvers/allocator.hpp"
+#include "solvers/spectral_allocator.hpp"
+
+namespace mrta {
+
+namespace {
+
+struct Blobs {
+  Points points;
+  std::vector<int> truth;  // blob of each point
+};
+
+// `per_blob` points around each centre, N(0, spread²) per axis, blob-major order.
+Blobs make_blobs(const std::vector<Eigen::RowVector2d>& centres, int per_blob, double spread, std::uint64_t seed) {
+  Pcg64 rng(seed);
+  Blobs b;
+  b.points.resize(static_cast<Eigen::Index>(centres.size()) * per_blob, 2);
+  for (std::size_t c = 0; c < centres.size(); ++c)
+    for (int j = 0; j < per_blob; ++j) {
+      const auto i = static_cast<Eigen::Index>(c) * per_blob + j;
+      b.points(i, 0) = centres[c](0) + spread * rng.normal();
+      b.points(i, 1) = centres[c](1) + spread * rng.normal();
+      b.truth.push_back(static_cast<int>(c));
+    }
+  return b;
+}
+
+const std::vector<Eigen::RowVector2d> kThreeCentres = {{0.2, 0.2}, {0.8, 0.3}, {0.45, 0.85}};
+
+// True when a and b are the same partition up to renaming labels (-1 must match -1).
+bool same_partition(const std::vector<int>& a, const std::vector<int>& b) {
+  if (a.size() != b.size()) return false;
+  std::map<int, int> ab, ba;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if ((a[i] < 0) != (b[i] < 0)) return false;
+    if (a[i] < 0) continue;
+    if (ab.emplace(a[i], b[i]).first->second != b[i]) return false;
+    if (ba.emplace(b[i], a[i]).first->second != a[i]) return false;
+  }
+  return true;
+}
+
+std::vector<int> counts_of(const std::vector<int>& labels, int k) {
+  std::vector<int> counts(k, 0);
+  for (int label : labels)
+    if (label >= 0) ++counts[label];
+  return counts;
+}
+
+}  // namespace
+
+TEST(SpectralAllocator, IsRegisteredByName) {
+  const auto names = allocator_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "spectral"), names.end());
+  EXPECT_EQ(make_allocator("spectral")->name(), "spectral");
+}
+
+TEST(SpectralAllocator, SamePartitionHelperRejectsAMerge) {
+  EXPECT_TRUE(same_partition({0, 0, 1, 2}, {2, 2, 0, 1}));
+  EXPECT_FALSE(same_partition({0, 0, 1, 2}, {0, 0, 1, 1}));
+  EXPECT_FALSE(same_partition({0, 0, 1, 1}, {0, 1, 1, 1}));
+}
+
+TEST(SpectralAllocator, RecoversWellSeparatedBlobsExactly) {
+  ProblemDef problem;
+  problem.robots = 3;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    const Blobs b = make_blobs(kThreeCentres, 30, 0.03, seed);
+    const auto labels = SpectralAllocator().allocate(b.points, problem, seed);
+    EXPECT_TRUE(same_partition(labels, b.truth)) << "seed " << seed;
+  }
+}
+
+TEST(SpectralAllocator, RecoversElongatedClustersThatKMeansSplits) {
+  // Two long parallel strips, 0.2 apart, each 1.0 long: k-means (compact
+  // clusters) prefers cutting both strips across; the 10-NN graph is two
+  // components, so spectral separates the strips.
+  Points p(120, 2);
+  std::vector<int> truth;
+  for (int i = 0; i < 120; ++i) {
+    const int strip = i / 60;
+    p(i, 0) = (i % 60) / 59.0;
+    p(i, 1) = 0.4 + 0.2 * strip;
+    truth.push_back(strip);
+  }
+  ProblemDef problem;
+  problem.robots = 2;
+  EXPECT_TRUE(same_partition(SpectralAllocator().allocate(p, problem, 3), truth));
+  EXPECT_FALSE(same_partition(make_allocator("kmeans")->allocate(p, problem, 3), truth));
+}
+
+TEST(SpectralAllocator, SameSeedSameLabels) {
+  const Points p = uniform_instance(80, 5).waypoints;
+  ProblemDef problem;
+  problem.robots = 4;
+  const auto a = SpectralAllocator().allocate(p, problem, 11);
+  EXPECT_EQ(a, SpectralAllocator().allocate(p, problem, 11));
+  EXPECT_EQ(a, make_allocator("spectral")->allocate(p, problem, 11));
+}
+
+TEST(SpectralAllocator, SharedDepotIsExcludedAndMinPerRobotHolds) {
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    const Points p = uniform_instance(60, seed).waypoints;
+    ProblemDef problem;
+    problem.robots = 4;
+    problem.min_per_robot = 12;
+    problem.depot = DepotKind::shared;
+    problem.depot_index = 13;
+    const auto labels = SpectralAllocator().allocate(p, problem, seed);
+    ASSERT_EQ(labels.size(), 60u);
+    EXPECT_EQ(labels[13], -1);
+    for (int i = 0; i < 60; ++i)
+      if (i != 13) {
+        EXPECT_GE(labels[i], 0);
+        EXPECT_LT(labels[i], 4);
+      }
+    const auto counts = counts_of(labels, 4);
+    EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 12) << "seed " << seed;
+  }
+}
+
+TEST(SpectralAllocator, EmbeddingHasUnitRowsOfKColumns) {
+  const Points p = uniform_instance(50, 2).waypoints;
+  const Eigen::MatrixXd u = spectral_embedding(p, 3);
+  ASSERT_EQ(u.rows(), 50);
+  ASSERT_EQ(u.cols(), 3);
+  for (Eigen::Index i = 0; i < u.rows(); ++i) EXPECT_NEAR(u.row(i).norm(), 1.0, 1e-9);
+  EXPECT_TRUE(u.allFinite());
+}
+
+TEST(SpectralAllocator, MoreComponentsThanRobotsKeepsEachComponentWhole) {
+  // Five tight, far-apart blobs (five 10-NN components) for three robots:
+  // without the bridge some embedding rows would be zero; with it each blob
+  // embeds as (nearly) one point and k-means never splits one.
+  const std::vector<Eigen::RowVector2d> centres = {{0.1, 0.1}, {0.9, 0.1}, {0.5, 0.5}, {0.1, 0.9}, {0.9, 0.9}};
+  const Blobs b = make_blobs(centres, 15, 0.005, 7);
+  const Eigen::MatrixXd u = spectral_embedding(b.points, 3);
+  EXPECT_TRUE(u.allFinite());
+  for (Eigen::Index i = 0; i < u.rows(); ++i) EXPECT_NEAR(u.row(i).norm(), 1.0, 1e-9);
+  ProblemDef problem;
+  problem.robots = 3;
+  const auto labels = SpectralAllocator().allocate(b.points, problem, 1);
+  for (std::size_t i = 0; i < labels.size(); ++i) EXPECT_EQ(labels[i], labels[(i / 15) * 15]) << "point " << i;
+  const auto counts = counts_of(labels, 3);
+  EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 1);
+}
+
+TEST(SpectralAllocator, FewerThanElevenPointsAndNEqualsK) {
+  ProblemDef problem;
+  problem.robots = 3;
+  for (int n : {3, 4, 8, 11, 12}) {
+    const Points p = uniform_instance(n, static_cast<std::uint64_t>(n)).waypoints;
+    const auto labels = SpectralAllocator().allocate(p, problem, 0);
+    ASSERT_EQ(labels.size(), static_cast<std::size_t>(n));
+    const auto counts = counts_of(labels, 3);
+    EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 1) << "n = " << n;
+    if (n == 3) {
+      EXPECT_EQ(counts, (std::vector<int>{1, 1, 1}));
+    }
+  }
+  problem.robots = 1;
+  EXPECT_EQ(SpectralAllocator().allocate(uniform_instance(1, 0).waypoints, problem, 0), std::vector<int>{0});
+}
+
+TEST(SpectralAllocator, DuplicatePointsGiveAValidAllocation) {
+  // Three locations, 20 copies each: each location is its own 10-NN
+  // component, so the three copies-groups are recovered exactly.
+  Points p(60, 2);
+  std::vector<int> truth;
+  for (int i = 0; i < 60; ++i) {
+    p.row(i) = kThreeCentres[i % 3];
+    truth.push_back(i % 3);
+  }
+  ProblemDef problem;
+  problem.robots = 3;
+  EXPECT_TRUE(same_partition(SpectralAllocator().allocate(p, problem, 2), truth));
+
+  Points same = Points::Constant(30, 2, 0.5);  // every point identical
+  problem.min_per_robot = 4;
+  const auto labels = SpectralAllocator().allocate(same, problem, 2);
+  const auto counts = counts_of(labels, 3);
+  EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 4);
+  EXPECT_EQ(counts[0] + counts[1] + counts[2], 30);
+}
+
+TEST(SpectralAllocator, RefusesMoreWaypointsThanTheDenseSolverCanTake) {
+  const Points p = uniform_instance(kSpectralMaxWaypoints + 1, 0).waypoints;
+  ProblemDef problem;
+  EXPECT_THROW(SpectralAllocator().allocate(p, problem, 0), Error);
+}
+
+}  // namespace mrta
