@@ -30,9 +30,10 @@ std::string svg_escape(std::string_view text) {
 // ---------------------------------------------------------------- the chart
 
 namespace {
-// Tableau 10, as in the route map and the training curve.
-constexpr std::array<const char*, 10> palette = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
-                                                 "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
+// Tableau 10, as in the route map and the training curve, then Tableau 20's light shades.
+constexpr std::array<const char*, 20> palette = {
+    "#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac",
+    "#a0cbe8", "#ffbe7d", "#ff9d9a", "#86bcb6", "#8cd17d", "#f1ce63", "#d4a6c8", "#fabfd2", "#d7b5a6", "#79706e"};
 
 // Geometry, px. Text widths are estimated at 0.6 em per character (sans-serif digits and lower case).
 constexpr double bar_width = 20, bar_gap = 3, group_pad = 10, group_gap = 16;
@@ -144,10 +145,19 @@ double inner_width(const BarGroup& group) {
   return n > 0 ? n * bar_width + (n - 1) * bar_gap : bar_width;
 }
 
+// Bars, then (with a reference) its label right of them, where no bar or value label can hide it.
+double content_width(const BarGroup& group) {
+  return inner_width(group) + (group.reference ? 8 + text_width(reference_text(group), reference_font) : 0.0);
+}
+
 double group_width(const BarGroup& group) {
-  double w = std::max(inner_width(group), text_width(group.label, group_font));
-  if (group.reference) w = std::max(w, text_width(reference_text(group), reference_font) + 8);
-  return w + 2 * group_pad;
+  return std::max(content_width(group), text_width(group.label, group_font)) + 2 * group_pad;
+}
+
+double panel_width(const std::vector<const BarGroup*>& groups) {
+  double width = axis_room + 6;
+  for (std::size_t i = 0; i < groups.size(); ++i) width += group_width(*groups[i]) + (i ? group_gap : 0.0);
+  return width;
 }
 
 struct Layout {
@@ -169,9 +179,7 @@ double draw_panel(std::string& svg, const std::vector<const BarGroup*>& groups, 
     return layout.axis_y - (v - axis.lo) / (axis.hi - axis.lo) * plot_height;
   };
 
-  double width = axis_room;
-  for (std::size_t i = 0; i < groups.size(); ++i) width += group_width(*groups[i]) + (i ? group_gap : 0.0);
-  width += 6;
+  const double width = panel_width(groups);
   const double axis_x = left + axis_room, right = left + width;
 
   // Grid, ticks, the axis line and, if it starts above 0, its break mark and note.
@@ -200,7 +208,8 @@ double draw_panel(std::string& svg, const std::vector<const BarGroup*>& groups, 
     const BarGroup& group = *groups[i];
     if (i) x += group_gap;
     const double w = group_width(group);
-    double bx = x + (w - inner_width(group)) / 2;
+    const double content_left = x + (w - content_width(group)) / 2;
+    double bx = content_left;
     for (const Bar& bar : group.bars) {
       const char* colour = colours.at(bar.label);
       const double cx = bx + bar_width / 2;
@@ -242,7 +251,8 @@ double draw_panel(std::string& svg, const std::vector<const BarGroup*>& groups, 
                          "stroke=\"#222\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/>"
                          "<text x=\"{3:.1f}\" y=\"{4:.1f}\" font-size=\"{5}\" fill=\"#222\" stroke=\"white\" "
                          "stroke-width=\"3\" paint-order=\"stroke\">{6}</text></g>\n",
-                         x + 2, x + w - 2, ry, x + 4, ry - 4, reference_font, svg_escape(reference_text(group)));
+                         x + 2, x + w - 2, ry, content_left + inner_width(group) + 8, ry - 4, reference_font,
+                         svg_escape(reference_text(group)));
     }
     // The group's label under its methods, with a bracket spanning the group.
     const double gy = layout.group_label_y;
@@ -283,42 +293,50 @@ std::string bar_chart_svg(const std::string& title, const std::string& value_lab
   if (any_published) notes.emplace_back("outlined bars (italic names): published results; filled: measured here");
   if (any_error) notes.emplace_back("whiskers: ± 1 SD");
   if (own_axes) notes.emplace_back("each group has its own y axis (their values differ by more than 3×)");
-  const bool has_notes = !notes.empty();
+
+  // Panels: one for all groups, or one per group.
+  std::vector<std::vector<const BarGroup*>> panels;
+  for (const auto& group : groups)
+    if (own_axes || panels.empty())
+      panels.push_back({&group});
+    else
+      panels.front().push_back(&group);
+  double content = title_column;
+  for (const auto& panel : panels) content += panel_width(panel) + (own_axes ? 10.0 : 0.0);
+  if (groups.empty()) content += axis_room + 200;
+  const double width = std::max(content + right_margin, title_column + text_width(title, 16) + right_margin);
+
+  // The notes under the title, wrapped to the picture's width.
+  std::vector<std::string> note_lines;
+  for (const auto& note : notes) {
+    if (!note_lines.empty() && title_column + text_width(note_lines.back() + "; " + note, 11) <= width - right_margin)
+      note_lines.back() += "; " + note;
+    else
+      note_lines.push_back(note);
+  }
 
   Layout layout;
-  layout.plot_top = (has_notes ? 52.0 : 36.0) + longest_value + 10;
+  layout.plot_top = 36.0 + 15.0 * static_cast<double>(note_lines.size()) + longest_value + 10;
   layout.axis_y = layout.plot_top + plot_height;
   layout.method_label_y = layout.axis_y + 8;
-  layout.group_label_y = layout.method_label_y + longest_method + 26;
+  layout.group_label_y = layout.method_label_y + longest_method + 22;
   const double height = layout.group_label_y + 16;
-
-  std::string body;
-  double x = title_column;
-  if (groups.empty()) {
-    body += fmt::format("<text x=\"{}\" y=\"{}\">no data</text>\n", title_column + axis_room, layout.plot_top + 20);
-    x += axis_room + 200;
-  } else if (own_axes) {
-    for (const auto& group : groups) x += draw_panel(body, {&group}, x, layout, colours) + 10;
-  } else {
-    std::vector<const BarGroup*> all;
-    for (const auto& group : groups) all.push_back(&group);
-    x += draw_panel(body, all, x, layout, colours);
-  }
-  const double width = std::max(x + right_margin, 24 + text_width(title, 16) + right_margin);
 
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{2}\" y=\"24\" font-size=\"16\">{3}</text>\n",
       width, height, title_column, svg_escape(title));
-  if (has_notes) {
-    std::string line;
-    for (const auto& note : notes) line += (line.empty() ? "" : "; ") + note;
-    svg += fmt::format("<text x=\"{}\" y=\"42\" font-size=\"11\" fill=\"#555\">{}</text>\n", title_column, svg_escape(line));
-  }
+  for (std::size_t i = 0; i < note_lines.size(); ++i)
+    svg += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#555\">{}</text>\n", title_column,
+                       42 + 15 * i, svg_escape(note_lines[i]));
   svg += fmt::format("<text x=\"14\" y=\"{0:.1f}\" transform=\"rotate(-90 14 {0:.1f})\" text-anchor=\"middle\">{1}</text>\n",
                      layout.plot_top + plot_height / 2, svg_escape(value_label));
-  return svg + body + "</svg>\n";
+  if (groups.empty())
+    svg += fmt::format("<text x=\"{}\" y=\"{}\">no data</text>\n", title_column + axis_room, layout.plot_top + 20);
+  double x = title_column;
+  for (const auto& panel : panels) x += draw_panel(svg, panel, x, layout, colours) + (own_axes ? 10.0 : 0.0);
+  return svg + "</svg>\n";
 }
 
 // ---------------------------------------------------------------- the bench table

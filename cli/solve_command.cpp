@@ -96,7 +96,7 @@ nlohmann::json to_json(const Instance& instance, const SolveDef& def, const Solv
           {"robots", def.problem.robots},
           {"objective", std::string(to_string(def.problem.objective))},
           {"allocator", def.allocator},
-          {"planner", def.planner},
+          {"planner", s.planner},
           {"distance", args.distance},
           {"depot", depot_name(def.problem)},
           {"open", def.problem.open},
@@ -115,7 +115,7 @@ nlohmann::json to_json(const Instance& instance, const SolveDef& def, const Solv
 
 void print_summary(const Instance& instance, const SolveDef& def, const Solution& s) {
   std::cout << fmt::format("{}: {} waypoints, {} robots, {} + {}: cost {:.2f} ({} objective) in {:.3f} ms\n",
-                           instance.name, instance.size(), def.problem.robots, def.allocator, def.planner,
+                           instance.name, instance.size(), def.problem.robots, def.allocator, s.planner,
                            s.plan.cost, to_string(def.problem.objective), s.seconds * 1e3);
   for (std::size_t k = 0; k < s.plan.routes.size(); ++k)
     std::cout << fmt::format("  robot {}: {:4} waypoints, length {:.2f}\n", k, s.plan.routes[k].size(),
@@ -196,7 +196,7 @@ void add_solve(CLI::App& app) {
 
     if (!args->plot.empty()) {
       const std::string title = fmt::format("{}: {}{} + {}, K={}, {} {:.2f}", instance.name, def.allocator,
-                                            def.refine ? " + refine" : "", def.planner,
+                                            def.refine ? " + refine" : "", solution.planner,
                                             def.problem.robots, to_string(def.problem.objective), solution.plan.cost);
       write_file_atomically(args->plot, route_map_svg(instance, def.problem, solution.plan, title));
     }

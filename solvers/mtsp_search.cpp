@@ -156,10 +156,14 @@ class Search {
   // A random step away from the current plan, kept within min_per_robot.
   void kick() {
     if (robots() < 2) return;
-    if (rng_.uniform() < 0.25) {
+    const double draw = rng_.uniform();
+    const int moves = 1 + static_cast<int>(rng_.below(3));
+    if (draw < 0.25) {
       collapse();
+    } else if (draw < 0.5) {
+      // Sizes stay as they are: the only kick left when every tour is at min_per_robot.
+      for (int i = 0; i < moves; ++i) swap_random();
     } else {
-      const int moves = 1 + static_cast<int>(rng_.below(3));
       for (int i = 0; i < moves; ++i) move_segment();
     }
     for (int r = 0; r < robots(); ++r) refresh(r);
@@ -412,6 +416,16 @@ class Search {
     }
     auto& target = routes_[static_cast<std::size_t>(b)];
     target.insert(target.begin() + best_slot, segment.begin(), segment.end());
+  }
+
+  // Trades two random stops of two random non-empty tours.
+  void swap_random() {
+    const int a = static_cast<int>(rng_.below(static_cast<std::uint64_t>(robots())));
+    int b = static_cast<int>(rng_.below(static_cast<std::uint64_t>(robots() - 1)));
+    if (b >= a) ++b;
+    if (size(a) == 0 || size(b) == 0) return;
+    std::swap(routes_[static_cast<std::size_t>(a)][rng_.below(static_cast<std::uint64_t>(size(a)))],
+              routes_[static_cast<std::size_t>(b)][rng_.below(static_cast<std::uint64_t>(size(b)))]);
   }
 
   // Empties a random tour down to min_per_robot stops (at least one kept when

@@ -4,14 +4,18 @@
 //
 // Moves, all evaluated exactly on the distance matrix, first improvement:
 //   relocate  a waypoint next to one of its nearest neighbours in another tour;
-//   swap      two waypoints of different tours;
+//   swap      two waypoints of different tours, each into the other's place;
+//   exchange  two waypoints of different tours, each to its cheapest place in
+//             the other (how the singletons of a min-sum plan change hands);
 //   2-opt*    exchange the tails of two tours (tours with an origin, or open ones);
 //   within a tour, the two-opt planner (2-opt + Or-opt) re-plans every tour a move touched.
-// Then iterated local search: each round kicks the best plan (a short segment
-// moved to another tour, or a whole tour emptied into the others down to one
-// waypoint, which is how the min-sum optimum's singleton tours appear), descends
-// again and keeps the result if it is better; after a run of rounds without
-// progress it restarts from a fresh seeded k-means allocation.
+// Then iterated local search: each round kicks the current plan (a short
+// segment moved to another tour, random waypoints traded between tours, or a
+// whole tour emptied into the others down to min_per_robot, which is how the
+// min-sum optimum's singleton tours appear), descends again and keeps the
+// result if it is better; after a run of rounds without a new best it restarts
+// from a fresh seeded k-means allocation. The best plan's tours are finally
+// re-planned by the ils planner.
 //
 // Every objective (sum: total length; max: longest tour first, total second),
 // every depot kind, open tours, and min_per_robot: no move leaves a tour with

@@ -34,6 +34,7 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
     // The allocator planned as it allocated (search, exact-mtsp): its plan stands.
     solution.plan = std::move(*planned);
     solution.labels = labels_of(solution.plan, instance.size());
+    solution.planner = allocator.name();
   } else if (def.samples > 1) {
     Plan plan;
     bool first = true;
@@ -52,6 +53,7 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
     solution.labels = allocator.allocate(unit, def.problem, def.seed);
     router.route(dist, solution.labels, def.problem, def.seed, solution.plan);
   }
+  if (solution.planner.empty()) solution.planner = def.planner;
   if (def.refine) {
     solution.plan = search_mtsp(unit, dist, def.problem, solution.plan, *def.refine, derive_seed(def.seed, 1));
     solution.labels = labels_of(solution.plan, instance.size());

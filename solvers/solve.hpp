@@ -31,6 +31,7 @@ struct SolveDef {
 struct Solution {
   std::vector<int> labels;  // per waypoint: its robot (-1 for a shared depot)
   Plan plan;                // routes, route_lengths and cost in instance units
+  std::string planner;      // what ordered the tours: def.planner, or an allocator that plans itself (search)
   double seconds = 0.0;     // wall time of allocation + planning (not loading)
 };
 

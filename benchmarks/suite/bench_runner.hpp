@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "benchmarks/suite/bench_table.hpp"
@@ -27,6 +28,20 @@ struct Method {
   std::optional<SearchBudget> refine;  // then route-to-route search with this budget
   SearchBudget search{1000, 0.0};      // allocator "search": its own budget
 };
+
+inline Method allocator_method(std::string label, std::string allocator) {
+  Method m;
+  m.label = std::move(label);
+  m.allocator = std::move(allocator);
+  return m;
+}
+inline Method agent_method(std::string label, std::string spec, bool sample) {
+  Method m;
+  m.label = std::move(label);
+  m.agent = std::move(spec);
+  m.sample = sample;
+  return m;
+}
 
 // What is solved: an instance per repetition (one fixed instance, or a seeded
 // generated one per repetition) under one problem and metric.

@@ -90,8 +90,8 @@ std::string agent_label(const std::string& spec) { return std::filesystem::path(
 // Every baseline and agent, each alone and (with refine) followed by search.
 std::vector<Method> methods_for(const SuiteDef& def, const std::vector<std::string>& agents, bool refine) {
   std::vector<Method> plain;
-  for (const auto& name : baselines) plain.push_back({name, name});
-  for (const auto& spec : agents) plain.push_back({agent_label(spec), "", spec});
+  for (const auto& name : baselines) plain.push_back(allocator_method(name, name));
+  for (const auto& spec : agents) plain.push_back(agent_method(agent_label(spec), spec, true));
   std::vector<Method> all;
   for (const Method& m : plain) {
     all.push_back(m);
@@ -149,12 +149,9 @@ std::vector<CellPlan> generalisation_plans(const SuiteDef& def) {
   for (int n : sizes) {
     CellPlan plan;
     plan.cell = uniform_cell("generalisation", n, problem_of(3, Objective::sum, false));
-    plan.methods.push_back({"kmeans", "kmeans"});
-    for (const auto& spec : agents_for(def, 3, {50, 100})) {
-      Method greedy{agent_label(spec) + " (greedy)", "", spec};
-      greedy.sample = false;
-      plan.methods.push_back(greedy);
-    }
+    plan.methods.push_back(allocator_method("kmeans", "kmeans"));
+    for (const auto& spec : agents_for(def, 3, {50, 100}))
+      plan.methods.push_back(agent_method(agent_label(spec) + " (greedy)", spec, false));
     plan.repetitions = repetitions_or(def, 20);
     plans.push_back(std::move(plan));
   }
@@ -235,7 +232,7 @@ std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bo
     std::optional<double> search_best;
     const std::size_t first = rows.size();
     if (plan.search_reference) {
-      Method search{"search", "search"};
+      Method search = allocator_method("search", "search");
       search.search = def.search;
       // A fixed instance: the best of a few seeded runs. Generated instances:
       // one run per instance, and the others' gaps are to its mean.

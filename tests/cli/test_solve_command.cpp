@@ -44,6 +44,29 @@ TEST(SolveCommand, JsonHasThePlanInInputIndices) {
   EXPECT_NEAR(j["cost"].get<double>(), total, 1e-9);
 }
 
+TEST(SolveCommand, RefineImprovesThePlanAndSaysSo) {
+  const auto plain = nlohmann::json::parse(run_cli("solve --random 40 --seed 2 --robots 3 --json").out);
+  const auto r = run_cli("solve --random 40 --seed 2 --robots 3 --refine 30 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto refined = nlohmann::json::parse(r.out);
+  EXPECT_LT(refined["cost"].get<double>(), plain["cost"].get<double>());
+  EXPECT_EQ(refined["refine"], "30");
+  EXPECT_TRUE(plain["refine"].is_null());
+  EXPECT_EQ(refined["coordinates"].size(), 40u);  // the plan carries its waypoints, for `mrta plot routes`
+}
+
+TEST(SolveCommand, PlanningAllocatorsNameThemselvesAsThePlanner) {
+  for (const char* allocator : {"search", "exact-mtsp"}) {
+    const auto r = run_cli(std::string("solve --random 12 --seed 1 --robots 3 --json --allocator ") + allocator);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["planner"], allocator);
+  }
+  // On 12 waypoints search finds the optimum the exact solver proves.
+  const auto search = nlohmann::json::parse(run_cli("solve --random 12 --seed 1 --robots 3 --json --allocator search").out);
+  const auto exact = nlohmann::json::parse(run_cli("solve --random 12 --seed 1 --robots 3 --json --allocator exact-mtsp").out);
+  EXPECT_NEAR(search["cost"].get<double>(), exact["cost"].get<double>(), 1e-9);
+}
+
 TEST(SolveCommand, SameSeedSameOutput) {
   for (const std::string allocator : {"kmeans", "random"}) {
     const auto a = nlohmann::json::parse(run_cli("solve --random 40 --seed 9 --robots 4 --planner ils --json --allocator " + allocator).out);
@@ -149,12 +172,15 @@ TEST(SolveCommand, BadInputExitsTwoWithAClearMessage) {
   expect_bad_input("solve --random 10 --robots 3 --min-per-robot 4", "min_per_robot 4");
   expect_bad_input("solve --robots 3", "--instance FILE or --random N");
   expect_bad_input("solve --random 10 --robots three", "robots");
+  expect_bad_input("solve --random 10 --robots 3 --refine 5x", "search budget '5x'");
+  expect_bad_input("solve --random 10 --robots 3 --search-budget 10", "--search-budget is for --allocator search");
+  expect_bad_input("solve --random 17 --robots 3 --allocator exact-mtsp", "at most 16");
   expect_bad_input("frobnicate", "subcommand");
   std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const std::string sub : {"", "solve", "generate", "train", "planners", "allocators", "agents"}) {
+  for (const std::string sub : {"", "solve", "generate", "train", "planners", "allocators", "agents", "bench", "plot"}) {
     const auto r = run_cli(sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("--help"), std::string::npos) << sub;

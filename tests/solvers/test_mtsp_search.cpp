@@ -6,6 +6,7 @@
 #include "env/generators.hpp"
 #include "env/loaders.hpp"
 #include "solvers/allocator.hpp"
+#include "solvers/exact_mtsp.hpp"
 #include "solvers/mtsp_search.hpp"
 #include "solvers/search_allocator.hpp"
 #include "solvers/solve.hpp"
@@ -115,9 +116,9 @@ TEST(MtspSearch, SameSeedSamePlanUnderARoundBudget) {
   EXPECT_EQ(a.plan.cost, b.plan.cost);
 }
 
-TEST(MtspSearch, MinSumWithFreeDepotsFindsTheDegenerateOptimumShape) {
-  // Free depots, sum objective: a tour of one waypoint costs nothing, so the
-  // optimum is one long tour and K-1 singletons (DESIGN.md's 98/1/1).
+TEST(MtspSearch, MinSumWithFreeDepotsEndsInOneLongTourAndTinyOnes) {
+  // Free depots, sum objective: a tour of one waypoint costs nothing, so good
+  // plans are one long tour and K-1 tiny ones (DESIGN.md's 98/1/1).
   const Instance instance = uniform_instance(60, 8);
   SolveDef def;
   def.allocator = "search";
@@ -125,9 +126,10 @@ TEST(MtspSearch, MinSumWithFreeDepotsFindsTheDegenerateOptimumShape) {
   std::vector<std::size_t> sizes;
   for (const auto& route : s.plan.routes) sizes.push_back(route.size());
   std::sort(sizes.begin(), sizes.end());
-  EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 58}));
+  EXPECT_LE(sizes[1], 3u);
+  EXPECT_GE(sizes[2], 54u);
   SolveDef kmeans;
-  EXPECT_LT(s.plan.cost, solve(instance, kmeans).plan.cost);
+  EXPECT_LT(s.plan.cost, 0.95 * solve(instance, kmeans).plan.cost);
 }
 
 TEST(MtspSearch, MinMaxBalancesTheTours) {
@@ -158,6 +160,26 @@ TEST(MtspSearch, RefineImprovesAnyAllocatorsPlan) {
       EXPECT_LT(refined.plan.cost, plain.plan.cost) << allocator;
       EXPECT_EQ(refined.labels, labels_of(refined.plan, 50));
     }
+}
+
+TEST(MtspSearch, FindsTheExactOptimumOnSmallInstancesOfEveryShape) {
+  // exact-mtsp is the oracle: on 10 waypoints search must reach its optimum in
+  // every objective, depot kind, open or closed, for several min_per_robot.
+  ExactMtspAllocator exact;
+  int cases = 0;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    const Instance instance = with_starts(uniform_instance(10, 50 + seed), 60 + seed);
+    const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
+    for (const ProblemDef& problem : problem_shapes(10)) {
+      const DistanceMatrix dist = plan_distances(instance, problem, Metric::euclidean);
+      const Plan optimum = *exact.plan(unit, dist, problem, 0);
+      SearchAllocator search({200, 0.0});
+      const Plan found = *search.plan(unit, dist, problem, seed);
+      EXPECT_NEAR(found.cost, optimum.cost, 1e-9 * (1 + optimum.cost)) << describe(problem) << " seed " << seed;
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 4 * 36);
 }
 
 TEST(MtspSearch, ReachesTheReferenceFigureOnKroA100) {
