@@ -3,8 +3,8 @@
 // BM_TrainStep/<agent>: one REINFORCE update at N=50, K=3, batch 32 with the
 // default planner (sample, plan 96 tours, Rc, backward, Adam), on all cores.
 // Target: >= 100 steps/s for mlp and moe (the authors' PyTorch code: 0.45).
-// BM_AgentForwardBackward/<agent>/<threads>: forward + backward at M=32, N=100,
-// K=3, on the caller's thread alone (1) or a pool of 2.
+// BM_AgentForwardBackward/<agent>/threads:<T>: forward + backward at M=32,
+// N=100, K=3, on the caller's thread alone (1) or a pool of 2.
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
 #include <benchmark/benchmark.h>
@@ -33,10 +33,9 @@ void BM_TrainStep(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainStep)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_AgentForwardBackward(benchmark::State& state) {
-  const std::string name = agents[static_cast<std::size_t>(state.range(0))];
+void BM_AgentForwardBackward(benchmark::State& state, const std::string& name) {
   auto agent = mrta::make_agent(name, {2, 3}, {}, 1);
-  const int threads = static_cast<int>(state.range(1));
+  const int threads = static_cast<int>(state.range(0));
   mrta::WorkerPool pool(threads);
   if (threads > 1) agent->set_workers(&pool);
   mrta::Batch obs(32, 100, 2);
@@ -51,7 +50,13 @@ void BM_AgentForwardBackward(benchmark::State& state) {
   }
   state.SetLabel(name);
 }
-BENCHMARK(BM_AgentForwardBackward)->ArgsProduct({{0, 1}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);
+// Every registered agent, so a new one is measured as soon as it is listed.
+const bool forward_backward_registered = [] {
+  for (const std::string& name : mrta::agent_names())
+    benchmark::RegisterBenchmark(("BM_AgentForwardBackward/" + name).c_str(), BM_AgentForwardBackward, name)
+        ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 void BM_GreedySolve(benchmark::State& state) {
   const std::string name = agents[static_cast<std::size_t>(state.range(0))];

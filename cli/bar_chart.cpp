@@ -274,7 +274,7 @@ std::string bar_chart_svg(const std::string& title, const std::string& value_lab
     for (const auto& bar : group.bars) {
       any_published |= bar.published;
       any_error |= bar.error > 0;
-      longest_method = std::max(longest_method, text_width(bar.label, method_font));
+      longest_method = std::max(longest_method, 0.92 * text_width(bar.label, method_font));  // turned text packs tighter
       longest_value = std::max(longest_value, text_width(value_text(bar.value), value_font));
     }
 

@@ -1,8 +1,9 @@
 // `mrta bench paper|generalisation|minmax|classic [--repetitions R] [--tsplib DIR]
 //   [--agent SPEC]... [--no-shipped] [--quick] [--refine BUDGET] [--search-budget BUDGET]
 //   [--search-runs N] [--threads T] [--out DIR] [--quiet]`
-// Prints the suite's Markdown table and writes DIR/<suite>.csv and DIR/<suite>.md,
-// the latter headed by the command, the date, the machine and the build.
+// Prints the suite's Markdown table and writes DIR/<suite>.csv, DIR/<suite>.md
+// (headed by the command, the date, the machine and the build) and
+// DIR/<suite>.svg, the table as a bar chart (`mrta plot bench`).
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "benchmarks/suite/suites.hpp"
+#include "cli/bar_chart.hpp"
 #include "cli/commands.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
@@ -117,8 +119,12 @@ void add_bench(CLI::App& app) {
     const std::string table = bench::bench_markdown(rows);
     const std::filesystem::path out(args->out);
     std::filesystem::create_directories(out);
-    write_file_atomically(out / (args->suite + ".csv"), bench::bench_csv(rows));
+    const auto csv = out / (args->suite + ".csv");
+    write_file_atomically(csv, bench::bench_csv(rows));
     write_file_atomically(out / (args->suite + ".md"), provenance(*args) + table);
+    write_file_atomically(out / (args->suite + ".svg"),
+                          bar_chart_svg("mrta bench " + args->suite + ": mean cost per method", "mean cost",
+                                        read_bench_groups(csv)));
     std::cout << table;
   });
 }

@@ -33,6 +33,7 @@ TEST_P(BenchQuick, WritesItsTableAsCsvAndMarkdown) {
     EXPECT_NE(csv.find(std::string(",") + method + ","), std::string::npos) << method << " missing:\n" << csv;
   EXPECT_NE(md.find("- command: `mrta bench " + GetParam()), std::string::npos) << md;
   EXPECT_NE(r.out.find("| instance | K | method |"), std::string::npos);
+  EXPECT_EQ(read(out / (GetParam() + ".svg")).rfind("<svg", 0), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Suites, BenchQuick, ::testing::Values("paper", "generalisation", "minmax", "classic"));
