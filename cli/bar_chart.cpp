@@ -9,23 +9,10 @@
 #include <map>
 #include <string_view>
 
+#include "env/svg_text.hpp"
 #include "env/text_parse.hpp"
 
 namespace mrta::cli {
-
-std::string svg_escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // ---------------------------------------------------------------- the chart
 

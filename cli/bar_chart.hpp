@@ -48,7 +48,5 @@ std::string bar_chart_svg(const std::string& title, const std::string& value_lab
 // without rows.
 std::vector<BarGroup> read_bench_groups(const std::filesystem::path& csv);
 
-// `text` with &, <, > and " escaped, for SVG text and attributes.
-std::string svg_escape(std::string_view text);
 
 }  // namespace mrta::cli

@@ -11,7 +11,9 @@
 #include "cli/route_map.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
+#include "env/json_file.hpp"
 #include "env/loaders.hpp"
+#include "env/svg_text.hpp"
 #include "env/text_parse.hpp"
 #include "learners/metrics.hpp"
 #include "learners/trainer.hpp"
@@ -49,7 +51,7 @@ void plot_curve(const PlotArgs& args) {
     }
   }
   // training_curve_svg writes its title as is.
-  write_file_atomically(args.out, training_curve_svg(rows, svg_escape(title)));
+  write_file_atomically(args.out, training_curve_svg(rows, title));
   std::cout << fmt::format("{}: {} steps from {}\n", args.out, rows.size(), metrics.string());
 }
 
@@ -106,20 +108,9 @@ struct PlanFile {
   }
 };
 
-json read_json(const fs::path& path) {
-  const std::string content = text::read_file(path);
-  try {
-    return json::parse(content);
-  } catch (const json::exception& e) {
-    const std::string what = e.what();
-    const auto tag_end = what.find("] ");
-    text::fail(path.string(), 0, "invalid JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
-  }
-}
-
 void plot_routes(const PlotArgs& args) {
   const std::string source = args.input;
-  const json document = read_json(args.input);
+  const json document = parse_json_file(args.input);
   if (!document.is_object()) text::fail(source, 0, "expected a JSON object (the output of `mrta solve --json`)");
   const PlanFile plan{source, document};
 

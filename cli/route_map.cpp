@@ -3,6 +3,8 @@
 #include <array>
 #include <fmt/format.h>
 
+#include "env/svg_text.hpp"
+
 namespace mrta::cli {
 
 namespace {
@@ -10,19 +12,6 @@ namespace {
 constexpr std::array<const char*, 10> palette = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
                                                  "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 }  // namespace
 
 std::string route_map_svg(const Instance& instance, const ProblemDef& problem, const Plan& plan,
@@ -47,7 +36,7 @@ std::string route_map_svg(const Instance& instance, const ProblemDef& problem, c
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\" "
       "font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{:.0f}\" y=\"28\" font-size=\"18\">{}</text>\n",
-      width, height, width, height, margin, escape(title));
+      width, height, width, height, margin, svg_escape(title));
 
   const int robots = static_cast<int>(plan.routes.size());
   for (int k = 0; k < robots; ++k) {

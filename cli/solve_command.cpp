@@ -71,15 +71,6 @@ ProblemDef problem_of(const SolveArgs& args, const Instance& instance) {
   return problem;
 }
 
-std::string depot_name(const ProblemDef& problem) {
-  switch (problem.depot) {
-    case DepotKind::none: return "none";
-    case DepotKind::shared: return std::to_string(problem.depot_index);
-    case DepotKind::starts: return "starts";
-  }
-  return "none";
-}
-
 nlohmann::json to_json(const Instance& instance, const SolveDef& def, const SolveArgs& args, const Solution& s) {
   nlohmann::json routes = nlohmann::json::array(), sizes = nlohmann::json::array();
   auto rows = [](const Points& points) {

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "env/atomic_file.hpp"
+#include "env/json_file.hpp"
 #include "env/load_points.hpp"
 #include "env/loaders.hpp"
 #include "env/text_parse.hpp"
@@ -11,17 +12,6 @@ namespace mrta {
 namespace {
 using nlohmann::json;
 
-json parse_json_file(const std::filesystem::path& path) {
-  const std::string content = text::read_file(path);
-  try {
-    return json::parse(content);
-  } catch (const json::exception& e) {
-    // Drop nlohmann's "[json.exception.parse_error.101] " tag; keep its line, column or bad number.
-    const std::string what = e.what();
-    const auto tag_end = what.find("] ");
-    text::fail(path.string(), 0, "invalid JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
-  }
-}
 
 // `value` as P×2 points; `key` names it in messages ("waypoints[3] ...").
 Points points_from_json(const json& value, const std::string& key, const std::string& source) {
@@ -47,6 +37,18 @@ std::string points_text(const Points& points) {
   return out + "\n  ]";
 }
 }  // namespace
+
+nlohmann::json parse_json_file(const std::filesystem::path& path) {
+  const std::string content = text::read_file(path);
+  try {
+    return json::parse(content);
+  } catch (const json::exception& e) {
+    // Drop nlohmann's "[json.exception.parse_error.101] " tag; keep its line, column or bad number.
+    const std::string what = e.what();
+    const auto tag_end = what.find("] ");
+    text::fail(path.string(), 0, "invalid JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+  }
+}
 
 Instance load_json(const std::filesystem::path& path) {
   const std::string source = path.string();

@@ -32,4 +32,13 @@ void validate(const ProblemDef& problem, int waypoints, int starts, std::string_
                 std::to_string(problem.robots) + " robots");
 }
 
+std::string depot_name(const ProblemDef& problem) {
+  switch (problem.depot) {
+    case DepotKind::none: return "none";
+    case DepotKind::shared: return std::to_string(problem.depot_index);
+    case DepotKind::starts: return "starts";
+  }
+  return "none";
+}
+
 }  // namespace mrta

@@ -2,6 +2,7 @@
 // counts as cost, where robots leave from. Defaults are the paper's.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace mrta {
@@ -19,6 +20,10 @@ enum class DepotKind {
   shared,  // every robot leaves from waypoint `depot_index`, which is not allocated
   starts,  // robot k leaves from its own start (a dock that is not a waypoint)
 };
+
+struct ProblemDef;
+// "none", "starts", or a shared depot's 0-based index ("0"): the `depot` field of plans and tables.
+std::string depot_name(const ProblemDef& problem);
 
 struct ProblemDef {
   int robots = 3;                        // K >= 1

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "env/svg_text.hpp"
+
 namespace mrta {
 
 namespace {
@@ -26,7 +28,7 @@ std::string training_curve_svg(const std::vector<MetricsRow>& rows, const std::s
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{2}\" y=\"24\" font-size=\"16\">{3}</text>\n",
-      width, height, left, title);
+      width, height, left, svg_escape(title));
   if (rows.empty()) return svg + "<text x=\"70\" y=\"80\">no steps yet</text>\n</svg>\n";
 
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;

@@ -70,6 +70,20 @@ std::vector<std::string> allocator_names() {
   return names;
 }
 
+std::vector<int> allocate_by_clustering(const Points& points, const ProblemDef& problem,
+                                        const std::function<std::vector<int>(const Points& allocatable)>& cluster) {
+  std::vector<int> rows;  // allocatable waypoints: all but a shared depot
+  for (int i = 0; i < points.rows(); ++i)
+    if (!(problem.depot == DepotKind::shared && i == problem.depot_index)) rows.push_back(i);
+  Points x(static_cast<Eigen::Index>(rows.size()), 2);
+  for (std::size_t r = 0; r < rows.size(); ++r) x.row(static_cast<Eigen::Index>(r)) = points.row(rows[r]);
+  const std::vector<int> clusters = cluster(x);
+  std::vector<int> labels(static_cast<std::size_t>(points.rows()), -1);
+  for (std::size_t r = 0; r < rows.size(); ++r) labels[static_cast<std::size_t>(rows[r])] = clusters[r];
+  enforce_min_per_robot(points, problem, labels);
+  return labels;
+}
+
 void enforce_min_per_robot(const Points& points, const ProblemDef& problem, std::vector<int>& labels) {
   const int k = problem.robots, need = problem.min_per_robot;
   int allocatable_count = 0;

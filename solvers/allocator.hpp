@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,6 +59,12 @@ std::vector<int> labels_of(const Plan& plan, int waypoints);
 // Registered: "random", "kmeans", "spectral", "mincut", "exact-mtsp". Unknown name: mrta::Error listing the known ones.
 std::unique_ptr<Allocator> make_allocator(std::string_view name);
 std::vector<std::string> allocator_names();
+
+// The frame of the clustering allocators (kmeans, spectral, mincut): `cluster`
+// labels the allocatable waypoints (a shared depot left out) with robots
+// 0..K-1; the depot gets -1, then min_per_robot is enforced.
+std::vector<int> allocate_by_clustering(const Points& points, const ProblemDef& problem,
+                                        const std::function<std::vector<int>(const Points& allocatable)>& cluster);
 
 // Moves waypoints between robots until each has at least min_per_robot:
 // a short robot takes, from robots that can spare one, the waypoint nearest

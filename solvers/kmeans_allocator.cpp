@@ -74,17 +74,7 @@ std::vector<int> kmeans(const Eigen::MatrixXd& points, int k, std::uint64_t seed
 }
 
 std::vector<int> KMeansAllocator::allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) {
-  std::vector<int> rows;
-  for (int i = 0; i < points.rows(); ++i)
-    if (!(problem.depot == DepotKind::shared && i == problem.depot_index)) rows.push_back(i);
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(rows.size()), 2);
-  for (std::size_t r = 0; r < rows.size(); ++r) x.row(r) = points.row(rows[r]);
-
-  const std::vector<int> clusters = kmeans(x, problem.robots, seed);
-  std::vector<int> labels(points.rows(), -1);
-  for (std::size_t r = 0; r < rows.size(); ++r) labels[rows[r]] = clusters[r];
-  enforce_min_per_robot(points, problem, labels);
-  return labels;
+  return allocate_by_clustering(points, problem, [&](const Points& x) { return kmeans(x, problem.robots, seed); });
 }
 
 }  // namespace mrta

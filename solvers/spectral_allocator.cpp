@@ -94,17 +94,7 @@ std::vector<int> spectral_clustering(const Points& points, int k, std::uint64_t 
 }
 
 std::vector<int> SpectralAllocator::allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) {
-  std::vector<int> rows;  // allocatable waypoints: all but a shared depot
-  for (int i = 0; i < points.rows(); ++i)
-    if (!(problem.depot == DepotKind::shared && i == problem.depot_index)) rows.push_back(i);
-  Points x(static_cast<Eigen::Index>(rows.size()), 2);
-  for (std::size_t r = 0; r < rows.size(); ++r) x.row(static_cast<Eigen::Index>(r)) = points.row(rows[r]);
-
-  const std::vector<int> clusters = spectral_clustering(x, problem.robots, seed);
-  std::vector<int> labels(static_cast<std::size_t>(points.rows()), -1);
-  for (std::size_t r = 0; r < rows.size(); ++r) labels[rows[r]] = clusters[r];
-  enforce_min_per_robot(points, problem, labels);
-  return labels;
+  return allocate_by_clustering(points, problem, [&](const Points& x) { return spectral_clustering(x, problem.robots, seed); });
 }
 
 }  // namespace mrta

@@ -33,15 +33,6 @@ std::unique_ptr<Allocator> make_method_allocator(const Method& method) {
   return make_allocator(method.allocator);
 }
 
-std::string depot_name(const ProblemDef& problem) {
-  switch (problem.depot) {
-    case DepotKind::none: return "none";
-    case DepotKind::shared: return std::to_string(problem.depot_index);
-    case DepotKind::starts: return "starts";
-  }
-  return "none";
-}
-
 BenchRow row_of(const Cell& cell, const std::string& method) {
   BenchRow row;
   row.suite = cell.suite;

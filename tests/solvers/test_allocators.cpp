@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "allocator_testing.hpp"
 #include "env/error.hpp"
 #include "env/generators.hpp"
 #include "solvers/allocator.hpp"
@@ -9,14 +10,7 @@
 
 namespace mrta {
 
-namespace {
-std::vector<int> counts_of(const std::vector<int>& labels, int k) {
-  std::vector<int> counts(k, 0);
-  for (int label : labels)
-    if (label >= 0) ++counts[label];
-  return counts;
-}
-}  // namespace
+using test::counts_of;
 
 // 16 waypoints at most: every registered allocator takes them (exact-mtsp's limit).
 TEST(Allocators, EveryRegisteredAllocatorGivesValidSeededLabels) {

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
 
+#include "allocator_testing.hpp"
 #include "env/generators.hpp"
 #include "env/knn_graph.hpp"
 #include "env/mincut.hpp"
@@ -13,47 +13,12 @@
 
 namespace mrta {
 
+using test::Blobs;
+using test::counts_of;
+using test::make_blobs;
+using test::same_partition;
+
 namespace {
-
-struct Blobs {
-  Points points;
-  std::vector<int> truth;  // blob of each point
-};
-
-// `per_blob` points around each centre, N(0, spread²) per axis, blob-major order.
-Blobs make_blobs(const std::vector<Eigen::RowVector2d>& centres, int per_blob, double spread, std::uint64_t seed) {
-  Pcg64 rng(seed);
-  Blobs b;
-  b.points.resize(static_cast<Eigen::Index>(centres.size()) * per_blob, 2);
-  for (std::size_t c = 0; c < centres.size(); ++c)
-    for (int j = 0; j < per_blob; ++j) {
-      const auto i = static_cast<Eigen::Index>(c) * per_blob + j;
-      b.points(i, 0) = centres[c](0) + spread * rng.normal();
-      b.points(i, 1) = centres[c](1) + spread * rng.normal();
-      b.truth.push_back(static_cast<int>(c));
-    }
-  return b;
-}
-
-// True when a and b are the same partition up to renaming labels (-1 must match -1).
-bool same_partition(const std::vector<int>& a, const std::vector<int>& b) {
-  if (a.size() != b.size()) return false;
-  std::map<int, int> ab, ba;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if ((a[i] < 0) != (b[i] < 0)) return false;
-    if (a[i] < 0) continue;
-    if (ab.emplace(a[i], b[i]).first->second != b[i]) return false;
-    if (ba.emplace(b[i], a[i]).first->second != a[i]) return false;
-  }
-  return true;
-}
-
-std::vector<int> counts_of(const std::vector<int>& labels, int k) {
-  std::vector<int> counts(k, 0);
-  for (int label : labels)
-    if (label >= 0) ++counts[label];
-  return counts;
-}
 
 // Rc of a crisp allocation on the allocatable waypoints, as the environment
 // scores it without probabilities (one-hot S, κ-NN graph of its defaults).
