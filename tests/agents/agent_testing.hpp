@@ -55,6 +55,19 @@ inline void expect_gradient(const std::string& what, RowMatrix& x, const RowMatr
   }
 }
 
+// Every parameter gradient of `agent` for the loss Σ r ⊙ agent(obs), against
+// central differences.
+inline void expect_agent_gradients(Agent& agent, const Batch& obs, const Batch& r, const std::string& what) {
+  auto loss = [&] { return weighted_sum(agent.forward(obs).data, r.data); };
+  agent.zero_grad();
+  agent.forward(obs);
+  agent.backward(r);
+  for (const ParamRef& p : agent.parameters()) {
+    const RowMatrix analytic = *p.grad;
+    expect_gradient(what + p.name, *p.value, analytic, loss);
+  }
+}
+
 // Small options for each registered agent, so a gradient check of every
 // parameter stays fast; an agent not listed here is tested with its defaults.
 inline AgentOptions small_options(const std::string& agent) {

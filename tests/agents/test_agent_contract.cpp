@@ -35,14 +35,7 @@ TEST_P(AgentContract, GradientsOfEveryParameterMatchFiniteDifferences) {
     const Batch obs = test::random_observation(2, 4, 2, rng);
     Batch r(2, 4, 3);
     r.data = test::random_matrix(8, 3, rng);
-    auto loss = [&] { return test::weighted_sum(agent->forward(obs).data, r.data); };
-    agent->zero_grad();
-    agent->forward(obs);
-    agent->backward(r);
-    for (const ParamRef& p : agent->parameters()) {
-      const RowMatrix analytic = *p.grad;
-      test::expect_gradient("seed " + std::to_string(seed) + ": " + p.name, *p.value, analytic, loss);
-    }
+    test::expect_agent_gradients(*agent, obs, r, "seed " + std::to_string(seed) + ": ");
   }
 }
 
@@ -55,14 +48,7 @@ TEST_P(AgentContract, GradientsMatchFiniteDifferencesAcrossRowChunks) {
   ASSERT_GT(obs.data.rows(), row_chunk);
   Batch r(3, 100, 3);
   r.data = test::random_matrix(300, 3, rng);
-  auto loss = [&] { return test::weighted_sum(agent->forward(obs).data, r.data); };
-  agent->zero_grad();
-  agent->forward(obs);
-  agent->backward(r);
-  for (const ParamRef& p : agent->parameters()) {
-    const RowMatrix analytic = *p.grad;
-    test::expect_gradient(p.name, *p.value, analytic, loss);
-  }
+  test::expect_agent_gradients(*agent, obs, r, "");
 }
 
 TEST_P(AgentContract, SameBitsWithoutAPoolAndOnAnyNumberOfThreads) {

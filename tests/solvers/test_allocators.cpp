@@ -45,6 +45,33 @@ TEST(Allocators, SharedDepotIsNotAllocated) {
   }
 }
 
+// The same at a size where the allocators' own machinery (graphs, eigenvectors,
+// L-BFGS, search moves) has room to go wrong; exact-mtsp stops at 16.
+TEST(Allocators, SixtyWaypointsWithASharedDepotAndMinPerRobot) {
+  for (const auto& name : allocator_names()) {
+    if (name == "exact-mtsp") continue;
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      const Points p = uniform_instance(60, seed).waypoints;
+      ProblemDef problem;
+      problem.robots = 4;
+      problem.min_per_robot = 12;
+      problem.depot = DepotKind::shared;
+      problem.depot_index = 13;
+      const auto labels = make_allocator(name)->allocate(p, problem, seed);
+      ASSERT_EQ(labels.size(), 60u) << name;
+      EXPECT_EQ(labels[13], -1) << name;
+      for (int i = 0; i < 60; ++i)
+        if (i != 13) {
+          EXPECT_GE(labels[i], 0) << name;
+          EXPECT_LT(labels[i], 4) << name;
+        }
+      const auto counts = counts_of(labels, 4);
+      EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 12) << name;
+      EXPECT_EQ(labels, make_allocator(name)->allocate(p, problem, seed)) << name << " is not seeded";
+    }
+  }
+}
+
 TEST(Allocators, UnknownNameListsKnownOnes) {
   try {
     make_allocator("dbscan");

@@ -124,35 +124,6 @@ TEST(MinCutAllocator, FinalRcBeatsKMeansOnUniformInstances) {
   EXPECT_GT(gap / 5, 0.05);
 }
 
-TEST(MinCutAllocator, SameSeedSameLabels) {
-  const Points p = uniform_instance(70, 8).waypoints;
-  ProblemDef problem;
-  problem.robots = 4;
-  const auto a = MinCutAllocator().allocate(p, problem, 21);
-  EXPECT_EQ(a, MinCutAllocator().allocate(p, problem, 21));
-  EXPECT_EQ(a, make_allocator("mincut")->allocate(p, problem, 21));
-}
-
-TEST(MinCutAllocator, SharedDepotIsExcludedAndMinPerRobotHolds) {
-  for (std::uint64_t seed = 0; seed < 3; ++seed) {
-    const Points p = uniform_instance(50, seed).waypoints;
-    ProblemDef problem;
-    problem.robots = 3;
-    problem.min_per_robot = 15;
-    problem.depot = DepotKind::shared;
-    problem.depot_index = 0;
-    const auto labels = MinCutAllocator().allocate(p, problem, seed);
-    ASSERT_EQ(labels.size(), 50u);
-    EXPECT_EQ(labels[0], -1);
-    for (int i = 1; i < 50; ++i) {
-      EXPECT_GE(labels[i], 0);
-      EXPECT_LT(labels[i], 3);
-    }
-    const auto counts = counts_of(labels, 3);
-    EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 15) << "seed " << seed;
-  }
-}
-
 TEST(MinCutAllocator, DegenerateInputsGiveValidAllocations) {
   ProblemDef problem;
   problem.robots = 3;

@@ -62,36 +62,6 @@ TEST(SpectralAllocator, RecoversElongatedClustersThatKMeansSplits) {
   EXPECT_FALSE(same_partition(make_allocator("kmeans")->allocate(p, problem, 3), truth));
 }
 
-TEST(SpectralAllocator, SameSeedSameLabels) {
-  const Points p = uniform_instance(80, 5).waypoints;
-  ProblemDef problem;
-  problem.robots = 4;
-  const auto a = SpectralAllocator().allocate(p, problem, 11);
-  EXPECT_EQ(a, SpectralAllocator().allocate(p, problem, 11));
-  EXPECT_EQ(a, make_allocator("spectral")->allocate(p, problem, 11));
-}
-
-TEST(SpectralAllocator, SharedDepotIsExcludedAndMinPerRobotHolds) {
-  for (std::uint64_t seed = 0; seed < 3; ++seed) {
-    const Points p = uniform_instance(60, seed).waypoints;
-    ProblemDef problem;
-    problem.robots = 4;
-    problem.min_per_robot = 12;
-    problem.depot = DepotKind::shared;
-    problem.depot_index = 13;
-    const auto labels = SpectralAllocator().allocate(p, problem, seed);
-    ASSERT_EQ(labels.size(), 60u);
-    EXPECT_EQ(labels[13], -1);
-    for (int i = 0; i < 60; ++i)
-      if (i != 13) {
-        EXPECT_GE(labels[i], 0);
-        EXPECT_LT(labels[i], 4);
-      }
-    const auto counts = counts_of(labels, 4);
-    EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 12) << "seed " << seed;
-  }
-}
-
 TEST(SpectralAllocator, EmbeddingHasUnitRowsOfKColumns) {
   const Points p = uniform_instance(50, 2).waypoints;
   const Eigen::MatrixXd u = spectral_embedding(p, 3);
