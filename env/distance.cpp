@@ -60,4 +60,23 @@ DistanceMatrix::DistanceMatrix(const Points& points, Metric metric, EdgeWeightTy
     }
 }
 
+DistanceMatrix DistanceMatrix::from_entries(int n, std::vector<double> entries, std::string_view source) {
+  const std::string where(source);
+  if (n < 0 || entries.size() != static_cast<std::size_t>(n) * static_cast<std::size_t>(n))
+    throw Error(where + ": expected " + std::to_string(n) + "x" + std::to_string(n) + " distances, got " +
+                std::to_string(entries.size()));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double d = entries[static_cast<std::size_t>(i) * n + j];
+      const double back = entries[static_cast<std::size_t>(j) * n + i];
+      if (!std::isfinite(d) || d < 0.0 || (i == j && d != 0.0) || d != back)
+        throw Error(where + ": distance " + std::to_string(i) + "-" + std::to_string(j) +
+                    " must be finite, non-negative, symmetric and 0 on the diagonal");
+    }
+  DistanceMatrix m;
+  m.n_ = n;
+  m.d_ = std::move(entries);
+  return m;
+}
+
 }  // namespace mrta

@@ -24,6 +24,10 @@ class DistanceMatrix {
   // points: n×2. O(n²) time and memory.
   DistanceMatrix(const Points& points, Metric metric = Metric::euclidean,
                  EdgeWeightType type = EdgeWeightType::euc_2d);
+  // Given pairwise distances (row-major n×n, any units, e.g. obstacle-aware
+  // path lengths). Throws mrta::Error naming `source` unless there are n×n
+  // finite, non-negative, symmetric entries with a zero diagonal.
+  static DistanceMatrix from_entries(int n, std::vector<double> entries, std::string_view source);
 
   double operator()(int i, int j) const { return d_[static_cast<std::size_t>(i) * n_ + j]; }
   int size() const { return n_; }
