@@ -13,6 +13,7 @@
 #include "env/error.hpp"
 #include "env/generators.hpp"
 #include "env/rng.hpp"
+#include "env/task_allocation_env.hpp"
 #include "solvers/allocator.hpp"
 #include "solvers/exact_mtsp.hpp"
 #include "solvers/planner.hpp"
@@ -234,6 +235,29 @@ TEST(ExactMtsp, RoutesAreOptimalToursOfTheirOwnWaypoints) {
     router.route(dist, labels_of(plan, c.instance.size()), c.problem, 0, replanned);
     for (int k = 0; k < 3; ++k)
       EXPECT_NEAR(plan.route_lengths[k], replanned.route_lengths[k], tolerance(replanned.route_lengths[k]));
+  }
+}
+
+TEST(ExactMtsp, TheEnvironmentScoresTheOptimalAllocationAtTheOptimum) {
+  // env.step with the exact planner on exact-mtsp's labels gives R0 equal to
+  // the optimum (in unit-square units: the environment normalises).
+  std::uint64_t seed = 400;
+  for (ProblemDef mode : every_mode()) {
+    mode.robots = 3;
+    const Case c = random_case(11, mode, seed++);
+    SCOPED_TRACE(describe(c));
+    const Plan plan = exact_plan(c, plan_distances(c.instance, c.problem, Metric::euclidean));
+    EnvDef def;
+    def.problem = c.problem;
+    def.planner = "exact";
+    TaskAllocationEnv env(def, {c.instance});
+    const Observation& obs = env.reset(0);
+    Labels labels(1, c.instance.size());
+    const auto row = labels_of(plan, c.instance.size());
+    for (int n = 0; n < c.instance.size(); ++n) labels(0, n) = row[static_cast<std::size_t>(n)];
+    const StepResult& result = env.step(labels);
+    EXPECT_NEAR(result.r0(0) * obs.info.scales[0], plan.cost, tolerance(plan.cost));
+    EXPECT_FALSE(result.degenerate(0));
   }
 }
 
