@@ -20,8 +20,9 @@
 // Every objective (sum: total length; max: longest tour first, total second),
 // every depot kind, open tours, and min_per_robot: no move leaves a tour with
 // fewer waypoints than that (a degenerate starting plan is repaired first).
-// Costs are in the distance matrix's units. Deterministic for a seed under an
-// iteration budget; a time budget stops wherever the clock says.
+// Costs are in the distance matrix's units. Deterministic for a seed under a
+// round budget; a time budget stops wherever the clock says, but never before
+// the first descent from the start plan is complete.
 #pragma once
 
 #include <cstdint>
