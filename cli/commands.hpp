@@ -13,5 +13,7 @@ void add_train(CLI::App& app);
 void add_list(CLI::App& app);  // `planners`, `allocators`, `agents`
 void add_bench(CLI::App& app);  // `bench paper|timing|generalisation|minmax|classic`
 void add_plot(CLI::App& app);   // `plot curve|bench|routes`
+void add_rollout(CLI::App& app);  // `rollout`: drive a plan in a Box2D scenario
+void add_export(CLI::App& app);   // `export nav2`: per-robot waypoint files for a ROS 2 fleet
 
 }  // namespace mrta::cli

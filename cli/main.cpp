@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   mrta::cli::add_list(app);
   mrta::cli::add_plot(app);
   mrta::cli::add_bench(app);
+  mrta::cli::add_rollout(app);
+  mrta::cli::add_export(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

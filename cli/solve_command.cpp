@@ -2,10 +2,13 @@
 //   [--planner NAME] [--objective sum|max] [--min-per-robot M] [--depot INDEX | --starts FILE]
 //   [--open] [--distance euclidean|tsplib] [--refine BUDGET] [--search-budget BUDGET]
 //   [--json] [--plot FILE.svg]`
+// `mrta solve --scenario FILE [--from-starts] [--distance euclidean|grid] [--grid-resolution M] ...`:
+//   a rollout scenario's waypoints, one robot per start pose (env/rollout/).
 #include <fmt/format.h>
 
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/route_map.hpp"
@@ -13,6 +16,8 @@
 #include "env/error.hpp"
 #include "env/generators.hpp"
 #include "env/loaders.hpp"
+#include "env/rollout/grid.hpp"
+#include "env/rollout/rollout.hpp"
 #include "learners/agent_allocator.hpp"
 #include "solvers/allocator.hpp"
 #include "solvers/search_allocator.hpp"
@@ -44,9 +49,17 @@ struct SolveArgs {
   std::string search_budget;  // BUDGET of --allocator search (default: its 1000 rounds)
   bool json = false;
   std::string plot;
+  std::string scenario_file;  // a rollout scenario instead of an instance
+  bool from_starts = false;   // scenario: the robots' start poses are fixed depots
+  double grid_resolution = rollout::RolloutDef{}.grid.resolution;  // --distance grid, m
 };
 
-Instance load_or_generate(const SolveArgs& args) {
+Instance load_or_generate(const SolveArgs& args, const std::optional<rollout::Scenario>& scenario) {
+  if (scenario) {
+    Instance instance = rollout::to_instance(*scenario);
+    if (!args.from_starts) instance.starts = Points(0, 2);
+    return instance;
+  }
   Instance instance = !args.instance_file.empty() ? load_instance(args.instance_file)
                       : args.clusters > 0        ? clustered_instance(args.random, args.seed, {args.clusters})
                                                  : uniform_instance(args.random, args.seed);
@@ -145,7 +158,8 @@ void add_solve(CLI::App& app) {
   auto* starts = cmd->add_option("--starts", args->starts_file, "Per-robot start positions: JSON [[x,y],...] or CSV");
   depot->excludes(starts);
   cmd->add_flag("--open", args->open, "End each tour at its last waypoint instead of returning");
-  cmd->add_option("--distance", args->distance, "euclidean (real distances) or tsplib (the file's rounding)")
+  cmd->add_option("--distance", args->distance,
+                  "euclidean (real distances), tsplib (the file's rounding) or grid (--scenario: around obstacles)")
       ->capture_default_str();
   cmd->add_option("--ils-iterations", args->ils_iterations, "ils planner: kicks per tour")->capture_default_str();
   cmd->add_option("--ils-seconds", args->ils_seconds, "ils planner: time budget per tour, 0 = none")
@@ -154,35 +168,66 @@ void add_solve(CLI::App& app) {
                   "Improve the plan by route-to-route search for BUDGET: rounds (500) or time (50ms, 2s)");
   cmd->add_option("--search-budget", args->search_budget,
                   "With --allocator search: its BUDGET, rounds or time (default: 1000 rounds)");
+  auto* scenario = cmd->add_option("--scenario", args->scenario_file,
+                                   "Solve a rollout scenario's waypoints (JSON), one robot per start pose");
+  scenario->excludes(instance)->excludes(random)->excludes(starts)->excludes(depot);
+  cmd->add_flag("--from-starts", args->from_starts, "With --scenario: tours leave from the robots' start poses (fixed depots)")
+      ->needs(scenario);
+  cmd->add_option("--grid-resolution", args->grid_resolution, "With --distance grid: cell side of the occupancy grid, m")
+      ->needs(scenario)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the plan as one JSON object");
   cmd->add_option("--plot", args->plot, "Write an SVG route map to this file");
 
-  cmd->callback([args] {
-    if (args->instance_file.empty() && args->random == 0)
-      throw Error("solve: give --instance FILE or --random N");
-    const Instance instance = load_or_generate(*args);
+  cmd->callback([args, cmd] {
+    if (args->instance_file.empty() && args->random == 0 && args->scenario_file.empty())
+      throw Error("solve: give --instance FILE or --random N (or --scenario FILE)");
+    const bool grid = args->distance == "grid";
+    if (grid && args->scenario_file.empty()) throw Error("solve: --distance grid needs --scenario FILE");
+    std::optional<rollout::Scenario> scenario;
+    if (!args->scenario_file.empty()) {
+      scenario = rollout::load_scenario(args->scenario_file);
+      // One robot per start pose: --robots, if given, must agree.
+      const int robots = static_cast<int>(scenario->starts.size());
+      if (cmd->count("--robots") > 0 && args->robots != robots)
+        throw Error(fmt::format("{}: --robots {} but the scenario has {} robots", args->scenario_file, args->robots, robots));
+      args->robots = robots;
+    }
+    const Instance instance = load_or_generate(*args, scenario);
     SolveDef def;
     def.allocator = args->allocator;
     def.planner = args->planner;
     def.planner_options.ils_iterations = args->ils_iterations;
     def.planner_options.ils_seconds = args->ils_seconds;
     def.problem = problem_of(*args, instance);
-    def.metric = parse_metric(args->distance);
+    def.metric = grid ? Metric::euclidean : parse_metric(args->distance);
     def.seed = args->seed;
     def.samples = args->samples;
     if (!args->refine.empty()) def.refine = parse_search_budget(args->refine);
     if (!args->search_budget.empty() && def.allocator != "search")
       throw Error("solve: --search-budget is for --allocator search (to improve another allocator's plan: --refine)");
+    // --distance grid: obstacle-aware path lengths in place of the Euclidean matrix.
+    std::optional<DistanceMatrix> grid_dist;
+    if (grid) {
+      rollout::GridDef grid_def = rollout::RolloutDef{}.grid;
+      grid_def.resolution = args->grid_resolution;
+      grid_dist = rollout::grid_distances(*scenario, rollout::OccupancyGrid(*scenario, grid_def),
+                                          def.problem.depot == DepotKind::starts, args->scenario_file);
+    }
+    auto run = [&](Allocator& allocator) {
+      return grid_dist ? solve(instance, def, allocator, *grid_dist) : solve(instance, def, allocator);
+    };
     Solution solution;
     if (!args->agent.empty()) {
       AgentAllocator allocator(resolve_agent(args->agent, default_models_dir()));
       def.allocator = args->agent;
-      solution = solve(instance, def, allocator);
+      solution = run(allocator);
     } else if (!args->search_budget.empty()) {
       SearchAllocator allocator(parse_search_budget(args->search_budget));
-      solution = solve(instance, def, allocator);
+      solution = run(allocator);
     } else {
-      solution = solve(instance, def);
+      solution = run(*make_allocator(def.allocator));
     }
 
     if (!args->plot.empty()) {

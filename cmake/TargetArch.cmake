@@ -39,6 +39,13 @@ endfunction()
 set(mrta_arch "${MRTA_ARCH}")
 if(mrta_arch STREQUAL "auto")
   mrta_detect_arch(mrta_arch)
+  if(MRTA_SANITIZE AND mrta_arch STREQUAL "x86-64-v4" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+     CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # Under the sanitizers GCC 12's AVX-512 headers also trip -Wuninitialized
+    # (bug 105593). That build is for finding memory and UB errors, with every
+    # warning on; speed does not matter there, so it targets x86-64-v3.
+    set(mrta_arch "x86-64-v3")
+  endif()
 endif()
 message(STATUS "mrta: target instruction set: ${mrta_arch} (MRTA_ARCH=${MRTA_ARCH})")
 if(NOT mrta_arch STREQUAL "none")

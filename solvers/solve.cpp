@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "env/error.hpp"
 #include "env/rng.hpp"
 #include "solvers/allocator.hpp"
 
@@ -22,10 +23,19 @@ Solution solve(const Instance& instance, const SolveDef& def) {
 }
 
 Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator) {
+  // The distances are built before the checks; solve() below checks before using them.
+  return solve(instance, def, allocator, plan_distances(instance, def.problem, def.metric));
+}
+
+Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator, const DistanceMatrix& dist) {
   validate(instance, instance.name);
   validate(def.problem, instance.size(), static_cast<int>(instance.starts.rows()), instance.name);
+  const int nodes =
+      instance.size() + (def.problem.depot == DepotKind::starts ? static_cast<int>(instance.starts.rows()) : 0);
+  if (dist.size() != nodes)
+    throw Error(instance.name + ": " + std::to_string(dist.size()) + " distances given for " + std::to_string(nodes) +
+                " nodes");
   Router router(make_planner(def.planner, def.planner_options));
-  const DistanceMatrix dist = plan_distances(instance, def.problem, def.metric);
   const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
 
   Solution solution;

@@ -45,5 +45,9 @@ class Allocator;
 // solves with the allocator registered as def.allocator, or with `allocator`.
 Solution solve(const Instance& instance, const SolveDef& def);
 Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator);
+// The same with the plan's distances given (e.g. obstacle-aware grid
+// distances): over the waypoints, then the starts for DepotKind::starts; a
+// matrix of another size is an mrta::Error naming the instance.
+Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator, const DistanceMatrix& dist);
 
 }  // namespace mrta

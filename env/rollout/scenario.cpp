@@ -164,6 +164,9 @@ Scenario parse_scenario(const json& document, const std::string& source) {
     r.only({"x", "y", "yaw_deg"});
     Pose p{r.number("x"), r.number("y"), r.number_or("yaw_deg", 0.0) * degrees};
     check_free(s, r, p.x, p.y);
+    for (std::size_t j = 0; j < s.starts.size(); ++j)
+      if (std::hypot(p.x - s.starts[j].x, p.y - s.starts[j].y) < 2 * s.robot.radius)
+        r.fail(fmt::format("starts closer than two footprint radii to robots[{}]", j));
     s.starts.push_back(p);
   }
 

@@ -82,6 +82,9 @@ TEST(Scenario, BadFilesNameTheFileAndTheProblem) {
   EXPECT_NE(error("{" + base + R"(, "obstacles": [{"type": "rectangle", "center": [2, 2], "size": [0, 1]}], "waypoints": [{"x": 5, "y": 5}]})")
                 .find("\"size\" must be positive"),
             std::string::npos);
+  EXPECT_NE(error(R"({"workspace": {"width": 10, "height": 6}, "robots": [{"x": 1, "y": 1}, {"x": 1.2, "y": 1}], "waypoints": [{"x": 5, "y": 5}]})")
+                .find("robots[1]: starts closer than two footprint radii to robots[0]"),
+            std::string::npos);
   EXPECT_NE(error("{" + base + R"(, "waypoints": [{"x": 5, "y": 5, "heding_deg": 3}]})").find("unknown field \"heding_deg\""),
             std::string::npos);
 }
@@ -162,6 +165,17 @@ TEST(GridDistances, EqualEuclideanOnAnEmptyMapAndNeverBelowIt) {
     }
   EXPECT_TRUE(some_longer);  // the two faces of a rack are far apart on foot
   EXPECT_GT(w(0, 1), 2.6 + 2.0);
+}
+
+TEST(GridDistances, DistanceMatrixFromEntriesChecksItsInput) {
+  const DistanceMatrix d = DistanceMatrix::from_entries(2, {0, 3.5, 3.5, 0}, "m");
+  EXPECT_EQ(d.size(), 2);
+  EXPECT_EQ(d(0, 1), 3.5);
+  EXPECT_NE(error_of([] { DistanceMatrix::from_entries(2, {0, 1, 2}, "m"); }).find("m: expected 2x2 distances"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { DistanceMatrix::from_entries(2, {0, 1, 2, 0}, "m"); }).find("symmetric"), std::string::npos);
+  EXPECT_NE(error_of([] { DistanceMatrix::from_entries(2, {0, NAN, NAN, 0}, "m"); }).find("finite"), std::string::npos);
+  EXPECT_NE(error_of([] { DistanceMatrix::from_entries(1, {1}, "m"); }).find("diagonal"), std::string::npos);
 }
 
 TEST(Scenario, ShippedWarehouseIsOurOwnLayout) {

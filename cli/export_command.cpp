@@ -1,0 +1,46 @@
+// `mrta export nav2 --plan PLAN.json --scenario FILE --out DIR`: one YAML file
+// per robot (DIR/robot_<k>.yaml) of its ordered poses for a Nav2 fleet.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "env/atomic_file.hpp"
+#include "env/error.hpp"
+#include "env/rollout/nav2_export.hpp"
+
+namespace mrta::cli {
+
+namespace {
+struct ExportArgs {
+  std::string plan;
+  std::string scenario;
+  std::string out;
+};
+}  // namespace
+
+void add_export(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "Hand a plan to a robot fleet");
+  cmd->require_subcommand(1);
+  auto args = std::make_shared<ExportArgs>();
+  auto* nav2 = cmd->add_subcommand("nav2", "Per robot, a YAML of ordered map-frame poses for a Nav2 FollowWaypoints client");
+  nav2->add_option("--plan", args->plan, "Plan: the output of `mrta solve --scenario FILE --json`")->required();
+  nav2->add_option("--scenario", args->scenario, "The scenario the plan was made for")->required();
+  nav2->add_option("--out", args->out, "Folder to write robot_<k>.yaml into (created if absent)")->required();
+  nav2->callback([args] {
+    const rollout::Scenario scenario = rollout::load_scenario(args->scenario);
+    const rollout::RolloutPlan plan = rollout::read_plan(args->plan, scenario);
+    std::error_code ec;
+    std::filesystem::create_directories(args->out, ec);
+    if (ec) throw Error(args->out + ": cannot create the folder: " + ec.message());
+    for (std::size_t k = 0; k < plan.routes.size(); ++k) {
+      const std::filesystem::path file = std::filesystem::path(args->out) / fmt::format("robot_{}.yaml", k);
+      write_file_atomically(file, rollout::nav2_yaml(scenario, plan, static_cast<int>(k)));
+      std::cout << fmt::format("{}: robot {}, {} waypoints{}\n", file.string(), k, plan.routes[k].size(),
+                               plan.return_to_start ? " and the return to its start" : "");
+    }
+  });
+}
+
+}  // namespace mrta::cli
