@@ -32,13 +32,15 @@ inline Batch random_observation(int m, int n, int f, Pcg64& rng) {
 inline double weighted_sum(const RowMatrix& y, const RowMatrix& r) { return y.cwiseProduct(r).sum(); }
 
 // Central differences (h = 1e-6) of `loss` in every entry of `x`, against the
-// claimed gradient `analytic`: |a − n| <= 1e-5·max(|a|, |n|) + 1e-8 per entry.
+// claimed gradient `analytic`: |a − n| <= 1e-5·max(|a|, |n|) + atol per entry.
 // `x` is perturbed in place and restored.
+// `atol` may be raised for a loss summed over hundreds of rows, whose rounding
+// (about 1e-16·|loss| / h) swamps the smallest gradient entries.
 inline void expect_gradient(const std::string& what, RowMatrix& x, const RowMatrix& analytic,
-                            const std::function<double()>& loss) {
+                            const std::function<double()>& loss, double atol = 1e-8) {
   ASSERT_EQ(x.rows(), analytic.rows()) << what;
   ASSERT_EQ(x.cols(), analytic.cols()) << what;
-  constexpr double h = 1e-6, rtol = 1e-5, atol = 1e-8;
+  constexpr double h = 1e-6, rtol = 1e-5;
   int failures = 0;
   for (Eigen::Index i = 0; i < x.size() && failures < 5; ++i) {
     const double saved = x.data()[i];
@@ -57,14 +59,15 @@ inline void expect_gradient(const std::string& what, RowMatrix& x, const RowMatr
 
 // Every parameter gradient of `agent` for the loss Σ r ⊙ agent(obs), against
 // central differences.
-inline void expect_agent_gradients(Agent& agent, const Batch& obs, const Batch& r, const std::string& what) {
+inline void expect_agent_gradients(Agent& agent, const Batch& obs, const Batch& r, const std::string& what,
+                                   double atol = 1e-8) {
   auto loss = [&] { return weighted_sum(agent.forward(obs).data, r.data); };
   agent.zero_grad();
   agent.forward(obs);
   agent.backward(r);
   for (const ParamRef& p : agent.parameters()) {
     const RowMatrix analytic = *p.grad;
-    expect_gradient(what + p.name, *p.value, analytic, loss);
+    expect_gradient(what + p.name, *p.value, analytic, loss, atol);
   }
 }
 

@@ -48,7 +48,7 @@ TEST_P(AgentContract, GradientsMatchFiniteDifferencesAcrossRowChunks) {
   ASSERT_GT(obs.data.rows(), row_chunk);
   Batch r(3, 100, 3);
   r.data = test::random_matrix(300, 3, rng);
-  test::expect_agent_gradients(*agent, obs, r, "");
+  test::expect_agent_gradients(*agent, obs, r, "", 1e-7);  // 300 rows summed
 }
 
 TEST_P(AgentContract, SameBitsWithoutAPoolAndOnAnyNumberOfThreads) {

@@ -52,7 +52,7 @@ TEST(Mlp, GradientsMatchFiniteDifferencesAcrossRowChunksAndColumnBlocks) {
   EXPECT_GT(mlp.gradient_tasks(), 3);  // the 35-wide layers take two blocks each
   for (const ParamRef& p : params) {
     const RowMatrix analytic = *p.grad;
-    test::expect_gradient(p.name, *p.value, analytic, loss);
+    test::expect_gradient(p.name, *p.value, analytic, loss, 1e-7);  // 265 rows summed
   }
 }
 
