@@ -1,5 +1,6 @@
 // `mrta train --agent NAME [--agent-option k=v ...] --waypoints N --robots K --steps S
-//   --batch 32 --lr --lambda --objective sum|max --min-per-robot --seed --out DIR [--resume]`
+//   --batch 32 --lr --lambda --objective sum|max --min-per-robot --seed --out DIR [--resume]
+//   [--scenario FILE [--distance euclidean|grid] [--site-spacing M] [--grid-resolution M]]`
 #include <fmt/format.h>
 
 #include <iostream>
@@ -26,7 +27,7 @@ struct TrainArgs {
 void add_train(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   TrainDef& d = args->def;
-  auto* cmd = app.add_subcommand("train", "Train an allocation agent with REINFORCE on seeded uniform instances");
+  auto* cmd = app.add_subcommand("train", "Train an allocation agent with REINFORCE on seeded uniform instances, or on one map");
   cmd->add_option("--agent", d.agent, "Agent to train (see `mrta agents`)")->capture_default_str();
   cmd->add_option("--agent-option", args->agent_options, "Agent option key=value (repeatable), e.g. hidden=64");
   cmd->add_option("--waypoints,-n", d.waypoints, "Waypoints N per training instance")->capture_default_str();
@@ -52,6 +53,18 @@ void add_train(CLI::App& app) {
   cmd->add_option("--checkpoint-every", d.checkpoint_every, "Steps between checkpoints")->capture_default_str();
   cmd->add_option("--threads", d.threads, "Planning threads, 0 = all cores (results do not depend on it)")
       ->capture_default_str();
+  auto* scenario = cmd->add_option("--scenario", d.scenario,
+                                   "Train on one map: waypoints drawn from this rollout scenario's free space");
+  cmd->add_option("--distance", d.distance, "euclidean, or grid (with --scenario: path lengths around obstacles)")
+      ->capture_default_str();
+  cmd->add_option("--site-spacing", d.site_spacing, "With --scenario: metres between the map's candidate sites")
+      ->needs(scenario)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--grid-resolution", d.grid_resolution, "With --distance grid: cell side of the occupancy grid, m")
+      ->needs(scenario)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "Run folder: config.json, metrics.csv, curve.svg, checkpoints/")->required();
   cmd->add_flag("--resume", args->resume, "Continue the run in --out from its newest checkpoint");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
@@ -66,6 +79,8 @@ void add_train(CLI::App& app) {
       def.threads = threads;
     } else {
       def.problem.objective = parse_objective(args->objective);
+      // The run folder may be resumed from anywhere.
+      if (!def.scenario.empty()) def.scenario = std::filesystem::absolute(def.scenario).string();
       for (const auto& option : args->agent_options)
         for (const auto& [key, value] : parse_agent_options(option)) def.agent_options[key] = value;
     }

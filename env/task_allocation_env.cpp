@@ -24,6 +24,7 @@ TaskAllocationEnv::TaskAllocationEnv(EnvDef def, std::vector<Instance> instances
                   " waypoints, '" + instances.front().name + "' has " +
                   std::to_string(instances.front().size()) + "; a batch needs one size N");
   }
+  if (def_.sites) throw Error("TaskAllocationEnv: a site pool draws generated instances; it cannot hold fixed ones");
   generated_ = false;
   def_.batch = static_cast<int>(instances.size());
   def_.waypoints = instances.front().size();
@@ -35,7 +36,14 @@ TaskAllocationEnv::TaskAllocationEnv(EnvDef def, std::vector<Instance> instances
 void TaskAllocationEnv::check_def() const {
   if (def_.batch < 1) throw Error("TaskAllocationEnv: batch must be at least 1 (got " + std::to_string(def_.batch) + ")");
   if (def_.kappa < 1) throw Error("TaskAllocationEnv: kappa must be at least 1 (got " + std::to_string(def_.kappa) + ")");
-  const int starts = def_.problem.depot == DepotKind::starts && generated_ ? static_cast<int>(def_.starts.rows())
+  if (def_.sites) {
+    validate(*def_.sites);
+    if (def_.waypoints > def_.sites->size())
+      throw Error("TaskAllocationEnv: " + std::to_string(def_.waypoints) + " waypoints per instance, but map " +
+                  def_.sites->name + " has only " + std::to_string(def_.sites->size()) + " sites");
+  }
+  const Points& docks = def_.sites ? def_.sites->starts : def_.starts;
+  const int starts = def_.problem.depot == DepotKind::starts && generated_ ? static_cast<int>(docks.rows())
                                                                            : def_.problem.robots;
   validate(def_.problem, def_.waypoints, starts, "TaskAllocationEnv");
   make_planner(def_.planner, def_.planner_options);  // unknown names fail here, not at the first step
@@ -49,7 +57,7 @@ void TaskAllocationEnv::start_workers() {
   for (int w = 0; w < pool_->workers(); ++w) routers_.emplace_back(make_planner(def_.planner, def_.planner_options));
 }
 
-void TaskAllocationEnv::load(std::vector<Instance> instances) {
+void TaskAllocationEnv::load(std::vector<Instance> instances, const std::vector<std::vector<int>>& chosen) {
   const int m_count = def_.batch, n = def_.waypoints;
   observation_.waypoints = Batch(m_count, n, 2);
   observation_.info.names.resize(m_count);
@@ -63,7 +71,7 @@ void TaskAllocationEnv::load(std::vector<Instance> instances) {
 
   pool_->run(m_count, [&](int m, int) {
     const Instance& instance = instances[m];
-    const Normalisation norm = Normalisation::fit(instance.waypoints);
+    const Normalisation norm = def_.sites ? def_.sites->frame : Normalisation::fit(instance.waypoints);
     const Points unit = norm.apply(instance.waypoints);
     observation_.waypoints.instance(m) = unit;
     observation_.info.names[m] = instance.name;
@@ -77,7 +85,8 @@ void TaskAllocationEnv::load(std::vector<Instance> instances) {
       nodes.conservativeResize(n + def_.problem.robots, 2);
       nodes.bottomRows(def_.problem.robots) = norm.apply(instance.starts);
     }
-    distances_[m] = DistanceMatrix(nodes);
+    distances_[m] = def_.sites ? site_distances(*def_.sites, chosen[m], def_.problem.depot == DepotKind::starts)
+                               : DistanceMatrix(nodes);
     Points allocatable(static_cast<Eigen::Index>(allocatable_rows_.size()), 2);
     for (std::size_t r = 0; r < allocatable_rows_.size(); ++r) allocatable.row(r) = unit.row(allocatable_rows_[r]);
     graphs_[m] = knn_graph(allocatable, def_.kappa, def_.weighting);
@@ -85,7 +94,19 @@ void TaskAllocationEnv::load(std::vector<Instance> instances) {
 }
 
 const Observation& TaskAllocationEnv::reset(std::uint64_t seed) {
-  if (generated_) {
+  if (generated_ && def_.sites) {
+    Pcg64 rng(seed);
+    std::vector<Instance> instances(def_.batch);
+    std::vector<std::vector<int>> chosen(def_.batch);
+    for (int m = 0; m < def_.batch; ++m) {
+      chosen[m] = draw_sites(*def_.sites, def_.waypoints, rng);
+      instances[m].name = def_.sites->name + "-s" + std::to_string(seed) + "-" + std::to_string(m);
+      instances[m].waypoints.resize(def_.waypoints, 2);
+      for (int i = 0; i < def_.waypoints; ++i) instances[m].waypoints.row(i) = def_.sites->sites.row(chosen[m][i]);
+      instances[m].starts = def_.sites->starts;
+    }
+    load(std::move(instances), chosen);
+  } else if (generated_) {
     Pcg64 rng(seed);
     std::vector<Instance> instances(def_.batch);
     for (int m = 0; m < def_.batch; ++m) {

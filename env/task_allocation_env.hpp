@@ -1,6 +1,7 @@
 // TaskAllocationEnv: the Gym-style, batched, one-shot environment of the paper.
 //
 //   reset(seed) -> observation (M, N, F=2): M instances of N waypoints in the unit square
+//                  (uniform, or drawn from a map's site pool with its own distances)
 //   step(allocation (M, N) labels in [0, K), probabilities (M, N, K))
 //        -> per instance: tours, their lengths, R0, Rc, degenerate, terminated = true
 //
@@ -22,6 +23,7 @@
 #include "env/parallel.hpp"
 #include "env/problem.hpp"
 #include "env/routing.hpp"
+#include "env/site_pool.hpp"
 #include "solvers/planner.hpp"
 
 namespace mrta {
@@ -37,6 +39,10 @@ struct EnvDef {
   int kappa = 4;                                    // κ of the κ-NN graph
   EdgeWeighting weighting = EdgeWeighting::binary;
   int threads = 0;                                  // planning threads; 0 = all cores
+  // Generated mode on a map: each instance is N distinct sites of this pool
+  // (env/site_pool.hpp), seen in the pool's fixed frame and planned on the
+  // pool's distances (e.g. obstacle-aware); docks for `starts` are the pool's.
+  std::shared_ptr<const SitePool> sites;
 };
 
 struct ObservationInfo {
@@ -63,7 +69,8 @@ struct StepResult {
 class TaskAllocationEnv {
  public:
   // Generated mode: every reset(seed) draws M uniform instances exactly as
-  // numpy.random.default_rng(seed).random((M, N, 2)) (then normalised).
+  // numpy.random.default_rng(seed).random((M, N, 2)) (then normalised); with
+  // def.sites, M draws of N sites from one Pcg64(seed) stream (draw_sites).
   explicit TaskAllocationEnv(EnvDef def);
   // Fixed mode: the same instances at every reset (a validation set, TSPLIB
   // files); M = instances.size(), all of one size N. Each is normalised to the
@@ -91,7 +98,8 @@ class TaskAllocationEnv {
  private:
   void check_def() const;
   void start_workers();  // the pool and one Router per worker
-  void load(std::vector<Instance> instances);  // normalises, builds distances and graphs
+  // Normalises, builds distances and graphs; `chosen` are the pool sites of each instance (map mode) or empty.
+  void load(std::vector<Instance> instances, const std::vector<std::vector<int>>& chosen = {});
 
   EnvDef def_;
   bool generated_ = true;

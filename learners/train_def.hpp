@@ -32,6 +32,13 @@ struct TrainDef {
   std::uint64_t validation_seed = 20240101;  // the validation set: default_rng(seed).random((V, N, 2))
   int checkpoint_every = 100;            // steps between checkpoints (and one at the end)
   int threads = 0;                       // planning threads; 0 = all cores (results do not depend on it)
+  // Training on one map (env/rollout/map_sites.hpp): instances are drawn from
+  // the sites of this scenario file, seen in the workspace frame. Empty: uniform
+  // instances in the unit square, the paper's setting.
+  std::string scenario;
+  std::string distance = "euclidean";    // with a scenario: euclidean, or grid (around its obstacles)
+  double site_spacing = 0.5;             // m between the map's lattice sites
+  double grid_resolution = 0.1;          // m, the occupancy grid's cell side (--distance grid)
 };
 
 }  // namespace mrta

@@ -11,6 +11,7 @@
 #include "env/error.hpp"
 #include "env/mincut.hpp"
 #include "env/rng.hpp"
+#include "env/rollout/map_sites.hpp"
 #include "learners/reward.hpp"
 #include "learners/training_curve.hpp"
 #include "solvers/allocator.hpp"
@@ -39,10 +40,26 @@ void check(const TrainDef& def) {
   require(def.adam.lr > 0 && std::isfinite(def.adam.lr), "--lr must be a positive number");
   require(def.reward.lambda >= 0 && def.reward.lambda <= 1, "--lambda must be in [0, 1]");
   require(def.problem.depot == DepotKind::none, "training uses free depots (the paper's setting)");
+  require(def.distance == "euclidean" || def.distance == "grid",
+          "--distance must be euclidean or grid (got '" + def.distance + "')");
+  require(def.distance == "euclidean" || !def.scenario.empty(), "--distance grid needs --scenario FILE (a map)");
+  require(def.grid_resolution > 0 && std::isfinite(def.grid_resolution), "--grid-resolution must be positive");
 }
 
-EnvDef env_def(const TrainDef& def, int batch) {
+// The map's sites and their distances, once for both environments; none without a scenario.
+std::shared_ptr<const SitePool> site_pool_of(const TrainDef& def, WorkerPool& workers) {
+  if (def.scenario.empty()) return nullptr;
+  rollout::MapSitesDef sites;
+  sites.spacing = def.site_spacing;
+  sites.grid.resolution = def.grid_resolution;
+  sites.grid_distances = def.distance == "grid";
+  return std::make_shared<const SitePool>(
+      rollout::map_site_pool(rollout::load_scenario(def.scenario), sites, def.scenario, &workers));
+}
+
+EnvDef env_def(const TrainDef& def, int batch, std::shared_ptr<const SitePool> sites) {
   EnvDef env;
+  env.sites = std::move(sites);
   env.batch = batch;
   env.waypoints = def.waypoints;
   env.problem = def.problem;
@@ -102,7 +119,11 @@ std::string train_def_json(const TrainDef& def) {
             {"validation_size", def.validation_size},
             {"validation_seed", def.validation_seed},
             {"checkpoint_every", def.checkpoint_every},
-            {"threads", def.threads}};
+            {"threads", def.threads},
+            {"scenario", def.scenario},
+            {"distance", def.distance},
+            {"site_spacing", def.site_spacing},
+            {"grid_resolution", def.grid_resolution}};
   return j.dump(2) + "\n";
 }
 
@@ -133,6 +154,11 @@ TrainDef read_train_def(const fs::path& path) {
     def.validation_seed = j.at("validation_seed").get<std::uint64_t>();
     def.checkpoint_every = j.at("checkpoint_every").get<int>();
     def.threads = j.at("threads").get<int>();
+    // Runs from before map training have none of these: they trained on uniform instances.
+    def.scenario = j.value("scenario", def.scenario);
+    def.distance = j.value("distance", def.distance);
+    def.site_spacing = j.value("site_spacing", def.site_spacing);
+    def.grid_resolution = j.value("grid_resolution", def.grid_resolution);
   } catch (const json::exception& e) {
     throw Error(path.string() + ": not an mrta training config: " + e.what());
   } catch (const Error& e) {
@@ -155,8 +181,9 @@ Trainer::Trainer(TrainDef def)
     : def_((check(def), std::move(def))),
       agent_workers_(def_.threads),
       agent_(make_agent(def_.agent, {2, def_.problem.robots}, def_.agent_options, derive_seed(def_.seed, 0))),
-      env_(env_def(def_, def_.batch)),
-      validation_env_(env_def(def_, def_.validation_size)),
+      sites_(site_pool_of(def_, agent_workers_)),
+      env_(env_def(def_, def_.batch, sites_)),
+      validation_env_(env_def(def_, def_.validation_size, sites_)),
       adam_(std::make_unique<Adam>(agent_->parameters(), def_.adam)) {
   agent_->set_workers(&agent_workers_);
   // kmeans on the validation set, once: the bar the learned policy is measured against.

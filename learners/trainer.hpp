@@ -1,5 +1,5 @@
 // REINFORCE training of an allocation agent (paper Algorithm 1):
-//   X ~ uniform instances; logits = agent(X); S ~ policy(logits)
+//   X ~ uniform instances (or sites of a map); logits = agent(X); S ~ policy(logits)
 //   env.step(S, P) -> R0, Rc, degenerate;  R = (λ-1)·z(R0) - λ·Rc
 //   loss = -mean(R · log p(S|X)) [+ λ·mean Rc(P) when Rc is a loss];  Adam step
 // A run lives in one folder: config.json, metrics.csv, curve.svg and
@@ -63,6 +63,7 @@ class Trainer {
   TrainDef def_;
   WorkerPool agent_workers_;  // the agent's forward and backward; declared first, so it outlives the agent
   std::unique_ptr<Agent> agent_;
+  std::shared_ptr<const SitePool> sites_;  // the map's sites (training on a scenario), else null
   TaskAllocationEnv env_, validation_env_;
   std::unique_ptr<Adam> adam_;
   CategoricalPolicy policy_;

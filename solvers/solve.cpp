@@ -36,7 +36,7 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
     throw Error(instance.name + ": " + std::to_string(dist.size()) + " distances given for " + std::to_string(nodes) +
                 " nodes");
   Router router(make_planner(def.planner, def.planner_options));
-  const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
+  const Points unit = def.frame.value_or(Normalisation::fit(instance.waypoints)).apply(instance.waypoints);
 
   Solution solution;
   const auto start = std::chrono::steady_clock::now();

@@ -1,5 +1,5 @@
 // One allocate-and-plan of an instance: the allocator shares the waypoints out
-// on unit-square coordinates, then each robot's tour is planned and scored in
+// on unit-square coordinates (SolveDef::frame), then each robot's tour is planned and scored in
 // the instance's own units. This is `mrta solve`, and what benchmarks time.
 #pragma once
 
@@ -26,6 +26,9 @@ struct SolveDef {
   std::uint64_t seed = 0;             // seeds the allocator and the planner
   int samples = 0;                    // > 1: best of this many candidate allocations (lowest cost, non-degenerate first)
   std::optional<SearchBudget> refine;  // then improve the plan by route-to-route search (solvers/mtsp_search.hpp)
+  // How the allocator sees the waypoints: fitted to them by default; a map's
+  // workspace frame for a scenario, the frame an agent trained on that map saw.
+  std::optional<Normalisation> frame;
 };
 
 struct Solution {

@@ -13,6 +13,8 @@ namespace mrta::test {
 std::filesystem::path data_dir();
 // data_dir()/tsplib/<file>, or an empty path when the file is absent.
 std::filesystem::path tsplib_file(const std::string& file);
+// A file of this source tree, e.g. source_file("docs/scenarios/warehouse.json").
+std::filesystem::path source_file(const std::string& relative);
 // A fresh empty directory under the system temp dir, unique to this process and `tag`.
 std::filesystem::path scratch_dir(const std::string& tag);
 

@@ -156,30 +156,4 @@ double path_length(const std::vector<Point>& path) {
   return length;
 }
 
-DistanceMatrix grid_distances(const Scenario& scenario, const OccupancyGrid& grid, bool with_starts,
-                              const std::string& source) {
-  std::vector<Point> nodes;
-  for (const auto& w : scenario.waypoints) nodes.push_back({w.x, w.y});
-  if (with_starts)
-    for (const auto& s : scenario.starts) nodes.push_back({s.x, s.y});
-  const int n = static_cast<int>(nodes.size()), waypoints = static_cast<int>(scenario.waypoints.size());
-  auto label = [&](int i) {
-    return i < waypoints ? fmt::format("waypoint {}", i) : fmt::format("robot {}'s start", i - waypoints);
-  };
-  std::vector<double> d(static_cast<std::size_t>(n) * n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      // Either direction may shorten a little better; both are valid paths.
-      double best = inf;
-      for (const auto& [from, to] : {std::pair{i, j}, std::pair{j, i}})
-        if (auto p = grid.path(nodes[static_cast<std::size_t>(from)], nodes[static_cast<std::size_t>(to)]))
-          best = std::min(best, path_length(*p));
-      if (best == inf)
-        throw Error(fmt::format("{}: no path on the {} m grid between {} and {}", source, grid.resolution(),
-                                label(i), label(j)));
-      d[static_cast<std::size_t>(i) * n + j] = d[static_cast<std::size_t>(j) * n + i] = best;
-    }
-  return DistanceMatrix::from_entries(n, std::move(d), source);
-}
-
 }  // namespace mrta::rollout

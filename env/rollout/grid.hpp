@@ -5,10 +5,13 @@
 // of sight on the grid, so on an empty map a path is the straight segment.
 #pragma once
 
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "env/distance.hpp"
+#include "env/parallel.hpp"
 #include "env/rollout/scenario.hpp"
 
 namespace mrta::rollout {
@@ -39,6 +42,9 @@ class OccupancyGrid {
   bool free_at(const Point& p) const { return !blocked(col_of(p.x), row_of(p.y)); }
   // Every cell the segment a-b passes near (sampled at a quarter cell) is free.
   bool line_of_sight(const Point& a, const Point& b) const;
+  int cell_of(const Point& p) const { return row_of(p.y) * cols_ + col_of(p.x); }  // row-major index
+  // The free cell nearest to `cell` (itself if free), by 4-connected BFS; -1 when the grid has no free cell.
+  int nearest_free(int cell) const;
 
   // The shortest 8-connected path from a to b through free cells, shortened by
   // line of sight, as points from a to b (metres). A start in a blocked cell
@@ -48,7 +54,6 @@ class OccupancyGrid {
 
  private:
   std::vector<int> search(int from, int to) const;  // A* over cell indices; empty when unreachable
-  int nearest_free(int cell) const;                   // BFS; -1 when the grid has no free cell
 
   int cols_ = 0, rows_ = 0;
   double resolution_ = 0.05;
@@ -58,12 +63,28 @@ class OccupancyGrid {
 // Length of a polyline, m.
 double path_length(const std::vector<Point>& path);
 
-// Obstacle-aware distances (`--distance grid`): nodes are the scenario's
-// waypoints 0..N-1, then (with_starts) robot k's start at N+k, as
-// DistanceMatrix numbers them. Entry i-j is the shorter of the two shortened
-// grid path lengths; never below the Euclidean distance. Throws mrta::Error
-// naming `source` and the pair when a node cannot be reached from another.
+// Obstacle-aware distances (`--distance grid`) between the scenario's nodes,
+// numbered as DistanceMatrix numbers them: waypoints 0..N-1, then (with_starts)
+// robot k's start at N+k. Entry i-j is the length of the path a robot is sent
+// along (path(), string-pulled A*), the shorter of the two directions, never
+// below the Euclidean distance. One A* per pair: meant for tens of nodes.
+// Throws mrta::Error "<source>: no path on the <r> m grid between <a> and <b>".
 DistanceMatrix grid_distances(const Scenario& scenario, const OccupancyGrid& grid, bool with_starts,
                               const std::string& source);
+
+// Grid distances for many nodes (a map's site pool): one Dijkstra per node
+// over the free cells with the 32 moves of at most 3 cells each way (none
+// crossing a blocked cell), so in open space a path is at most 1.31 % longer
+// than the straight line (8 moves: 8.2 %); nodes in line of sight of each
+// other get their straight-line distance. Near obstacles fewer moves fit: on
+// the shipped warehouse the entries are within 3.7 % of grid_distances'
+// (mean 1.3 %; tests/env/rollout/test_grid_distances.cpp). Entry i-j is
+// the shorter direction, never below the Euclidean distance; a node in a
+// blocked cell leaves by the nearest free cell but cannot be reached. The
+// Dijkstras run on `workers` when given, with the same result. Unreachable
+// pairs: the mrta::Error above, naming the nodes by label(i).
+DistanceMatrix field_distances(const OccupancyGrid& grid, const std::vector<Point>& nodes,
+                               const std::function<std::string(int)>& label, const std::string& source,
+                               WorkerPool* workers = nullptr);
 
 }  // namespace mrta::rollout

@@ -47,6 +47,50 @@ TEST(TrainCommand, WritesARunFolderAndResumes) {
   std::filesystem::remove_all(dir.parent_path());
 }
 
+TEST(TrainCommand, OnTheWarehouseMapWithGridDistancesThenSolvesItsScenario) {
+  const auto dir = test::scratch_dir("train-map") / "run";
+  const std::string warehouse = test::source_file("docs/scenarios/warehouse.json").string();
+  const auto trained = run_cli("train --agent mlp --agent-option hidden=16 --waypoints 17 --batch 8 --validation-size 8 "
+                               "--validate-every 5 --checkpoint-every 5 --quiet --steps 5 --scenario '" + warehouse +
+                               "' --distance grid --site-spacing 1 --out '" + dir.string() + "'");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  std::ifstream config(dir / "config.json");
+  const auto c = nlohmann::json::parse(config);
+  EXPECT_EQ(c["distance"], "grid");
+  EXPECT_EQ(c["site_spacing"], 1.0);
+  EXPECT_EQ(c["scenario"], warehouse);  // absolute, so the run resumes from anywhere
+
+  const auto solved = run_cli("solve --scenario '" + warehouse + "' --distance grid --json --agent '" + dir.string() + "'");
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  const auto plan = nlohmann::json::parse(solved.out);
+  int listed = 0;
+  for (const auto& route : plan["routes"]) listed += static_cast<int>(route.size());
+  EXPECT_EQ(listed, 17);
+
+  const auto resumed = run_cli("train --resume --steps 6 --quiet --out '" + dir.string() + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+TEST(TrainCommand, BadMapSettingsExitTwoNamingTheProblem) {
+  const auto dir = test::scratch_dir("train-map-bad");
+  const std::string warehouse = test::source_file("docs/scenarios/warehouse.json").string();
+  const auto no_map = run_cli(small_run + "--steps 5 --distance grid --out '" + (dir / "a").string() + "'");
+  EXPECT_EQ(no_map.exit_code, 2);
+  EXPECT_NE(no_map.err.find("--distance grid needs --scenario FILE"), std::string::npos) << no_map.err;
+  const auto unknown = run_cli(small_run + "--steps 5 --scenario '" + warehouse + "' --distance manhattan --out '" +
+                               (dir / "b").string() + "'");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("--distance must be euclidean or grid"), std::string::npos) << unknown.err;
+  EXPECT_EQ(run_cli(small_run + "--steps 5 --site-spacing 1 --out '" + (dir / "c").string() + "'").exit_code, 2);
+  const auto missing = run_cli(small_run + "--steps 5 --scenario '" + (dir / "nope.json").string() + "' --out '" +
+                               (dir / "d").string() + "'");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("nope.json"), std::string::npos) << missing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d" / "config.json"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TrainCommand, BadInputExitsTwo) {
   const auto dir = test::scratch_dir("train-bad");
   EXPECT_EQ(run_cli(small_run + "--steps 0 --out '" + (dir / "a").string() + "'").exit_code, 2);

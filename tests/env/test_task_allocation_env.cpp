@@ -4,8 +4,10 @@
 
 #include "env/error.hpp"
 #include "env/generators.hpp"
+#include "env/site_pool.hpp"
 #include "env/rng.hpp"
 #include "env/task_allocation_env.hpp"
+#include "test_support.hpp"
 
 namespace mrta {
 
@@ -34,6 +36,24 @@ Batch random_probabilities(int m, int n, int k, std::uint64_t seed) {
     p.data.row(r) /= p.data.row(r).sum();
   }
   return p;
+}
+// 60 uniform sites on a 10 m square map with 3 docks; distances `stretch` times the straight line.
+std::shared_ptr<const SitePool> square_map(double stretch) {
+  auto pool = std::make_shared<SitePool>();
+  pool->name = "square";
+  Pcg64 rng(5);
+  pool->sites = 10.0 * uniform_points(60, rng);
+  pool->starts = Points(3, 2);
+  pool->starts << 0, 0, 10, 0, 5, 10;
+  Points all(63, 2);
+  all << pool->sites, pool->starts;
+  const DistanceMatrix straight(all);
+  std::vector<double> entries;
+  for (int i = 0; i < 63; ++i)
+    for (int j = 0; j < 63; ++j) entries.push_back(stretch * straight(i, j));
+  pool->distances = DistanceMatrix::from_entries(63, entries, "square");
+  pool->frame.scale = 10.0;
+  return pool;
 }
 }  // namespace
 
@@ -191,6 +211,68 @@ TEST(TaskAllocationEnv, StartsDepotUsesDocks) {
   EXPECT_GT(r.r0(0), 0.0);
   def.starts = Points(2, 2);
   EXPECT_THROW(TaskAllocationEnv{def}, Error);
+}
+
+TEST(TaskAllocationEnv, MapModeDrawsSitesInTheMapFrameAndPlansOnThePoolsDistances) {
+  EnvDef def = small_def();
+  def.sites = square_map(1.0);
+  TaskAllocationEnv env(def);
+  const Observation& obs = env.reset(9);
+  ASSERT_EQ(obs.waypoints.m, 6);
+  ASSERT_EQ(obs.waypoints.n, 20);
+  EXPECT_EQ(obs.info.names[0], "square-s9-0");
+  for (int m = 0; m < 6; ++m) {
+    EXPECT_EQ(obs.info.scales[m], 10.0);
+    for (int i = 0; i < 20; ++i) {
+      // Every waypoint is a site, seen in the map's frame (metres / 10), not re-fitted per instance.
+      const Eigen::RowVector2d metres = 10.0 * obs.waypoints.instance(m).row(i);
+      bool is_site = false;
+      for (int s = 0; s < 60; ++s) is_site |= (def.sites->sites.row(s) - metres).norm() < 1e-12;
+      EXPECT_TRUE(is_site) << m << ", " << i;
+    }
+  }
+
+  // A pool with every distance doubled doubles every length exactly: the plans
+  // are made on the pool's distances, not on the coordinates.
+  EnvDef stretched = def;
+  stretched.sites = square_map(2.0);
+  TaskAllocationEnv twice(stretched);
+  twice.reset(9);
+  const Labels labels = random_labels(6, 20, 3, 4);
+  const StepResult straight = env.step(labels);
+  const StepResult& doubled = twice.step(labels);
+  for (int m = 0; m < 6; ++m) {
+    EXPECT_EQ(doubled.r0(m), 2.0 * straight.r0(m));
+    EXPECT_EQ(doubled.plans[m].routes, straight.plans[m].routes);
+    EXPECT_EQ(doubled.rc(m), straight.rc(m));  // Rc lives on the waypoints' κ-NN graph
+  }
+}
+
+TEST(TaskAllocationEnv, MapModeIsSeededAndThreadIndependentAndUsesThePoolsDocks) {
+  EnvDef def = small_def(1);
+  def.sites = square_map(1.5);
+  def.problem.depot = DepotKind::starts;
+  TaskAllocationEnv one(def);
+  def.threads = 2;
+  TaskAllocationEnv two(def);
+  const Labels labels = random_labels(6, 20, 3, 8);
+  EXPECT_EQ(one.reset(3).waypoints.data, two.reset(3).waypoints.data);
+  EXPECT_EQ(one.distances(0).size(), 23);
+  EXPECT_EQ(one.distances(0)(20, 21), 1.5 * 10.0 / 10.0);  // docks 0 and 1 are 10 m apart
+  const StepResult a = one.step(labels);
+  const StepResult& b = two.step(labels);
+  for (int m = 0; m < 6; ++m) EXPECT_EQ(a.r0(m), b.r0(m));
+  EXPECT_NE(one.reset(4).waypoints.data, two.reset(3).waypoints.data);
+}
+
+TEST(TaskAllocationEnv, MapModeRejectsTooFewSitesAndFixedInstances) {
+  EnvDef def = small_def();
+  def.sites = square_map(1.0);
+  def.waypoints = 61;
+  EXPECT_NE(test::error_of([&] { TaskAllocationEnv{def}; }).find("61 waypoints per instance, but map square has only 60"),
+            std::string::npos);
+  def.waypoints = 20;
+  EXPECT_THROW((TaskAllocationEnv{def, {uniform_instance(20, 1)}}), Error);
 }
 
 }  // namespace mrta

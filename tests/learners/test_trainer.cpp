@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "env/error.hpp"
 #include "learners/trainer.hpp"
@@ -21,6 +22,26 @@ TrainDef small_def() {
   def.checkpoint_every = 10;
   def.threads = 1;
   def.seed = 3;
+  return def;
+}
+
+// Two 5 x 6 m rooms joined by a 1.2 m door at the top of the wall between them.
+std::filesystem::path two_rooms(const std::filesystem::path& dir) {
+  const auto path = dir / "two-rooms.json";
+  std::ofstream(path) << R"({"name": "two-rooms", "workspace": {"width": 10, "height": 6},
+    "obstacles": [{"type": "rectangle", "center": [5, 2.4], "size": [0.2, 4.8]}],
+    "robots": [{"x": 1, "y": 1}, {"x": 9, "y": 1}],
+    "waypoints": [{"x": 2, "y": 3}, {"x": 8, "y": 3}]})";
+  return path;
+}
+
+TrainDef map_def(const std::filesystem::path& scenario, const std::string& distance) {
+  TrainDef def = small_def();
+  def.scenario = scenario.string();
+  def.distance = distance;
+  def.site_spacing = 0.5;
+  def.waypoints = 16;
+  def.problem.robots = 2;
   return def;
 }
 
@@ -173,10 +194,71 @@ TEST(Trainer, RejectsBadConfiguration) {
   EXPECT_THROW(Trainer{def}, Error);
 }
 
+TEST(Trainer, OnAMapWithGridDistancesTheWallCountsAndResumeRetraces) {
+  const auto dir = test::scratch_dir("trainer-map");
+  const auto scenario = two_rooms(dir);
+  {
+    // One robot's tour must cross from room to room: through the door on the
+    // floor, through the wall as the crow flies. The same validation sites.
+    TrainDef one_grid = map_def(scenario, "grid"), one_straight = map_def(scenario, "euclidean");
+    one_grid.problem.robots = one_straight.problem.robots = 1;
+    Trainer grid(one_grid), straight(one_straight);
+    EXPECT_GT(grid.kmeans().mean_cost, 1.1 * straight.kmeans().mean_cost)
+        << "grid " << grid.kmeans().mean_cost << " euclidean " << straight.kmeans().mean_cost;
+  }
+
+  TrainDef whole = map_def(scenario, "grid");
+  whole.steps = 10;
+  Trainer run(whole);
+  run.run(dir / "straight", false, nullptr);
+  TrainDef half = whole;
+  half.steps = 5;
+  Trainer first(half);
+  first.run(dir / "resumed", false, nullptr);
+  Trainer second(read_train_def(dir / "resumed" / "config.json"));  // the map comes back from config.json
+  EXPECT_EQ(second.def().scenario, scenario.string());
+  EXPECT_EQ(second.def().distance, "grid");
+  TrainDef rest = second.def();
+  rest.steps = 10;
+  Trainer resumed(rest);
+  resumed.run(dir / "resumed", true, nullptr);
+  EXPECT_EQ(weights(run.agent()), weights(resumed.agent()));
+  expect_same_metrics(run.metrics(), resumed.metrics());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, MapSettingsAreCheckedAndOldConfigsReadAsUniform) {
+  const auto dir = test::scratch_dir("trainer-map-bad");
+  TrainDef def = small_def();
+  def.distance = "grid";  // no scenario
+  EXPECT_NE(test::error_of([&] { Trainer{def}; }).find("--distance grid needs --scenario FILE"), std::string::npos);
+  def = map_def(two_rooms(dir), "manhattan");
+  EXPECT_NE(test::error_of([&] { Trainer{def}; }).find("--distance must be euclidean or grid"), std::string::npos);
+  def = map_def(dir / "missing.json", "grid");
+  EXPECT_NE(test::error_of([&] { Trainer{def}; }).find("missing.json"), std::string::npos);
+  def = map_def(two_rooms(dir), "grid");
+  def.waypoints = 500;
+  EXPECT_NE(test::error_of([&] { Trainer{def}; }).find("500 waypoints per instance, but map two-rooms has only"),
+            std::string::npos);
+
+  // A config.json written before map training has none of the map keys.
+  nlohmann::json old = nlohmann::json::parse(train_def_json(small_def()));
+  for (const char* key : {"scenario", "distance", "site_spacing", "grid_resolution"}) old.erase(key);
+  std::ofstream(dir / "old.json") << old.dump();
+  const TrainDef read = read_train_def(dir / "old.json");
+  EXPECT_TRUE(read.scenario.empty());
+  EXPECT_EQ(read.distance, "euclidean");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TrainDefJson, RoundTrips) {
   TrainDef def = small_def();
   def.reward.mincut_as_loss = true;
   def.problem.objective = Objective::max;
+  def.scenario = "/maps/hall.json";
+  def.distance = "grid";
+  def.site_spacing = 0.75;
+  def.grid_resolution = 0.05;
   const auto dir = test::scratch_dir("traindef");
   std::ofstream(dir / "config.json") << train_def_json(def);
   EXPECT_EQ(train_def_json(read_train_def(dir / "config.json")), train_def_json(def));
