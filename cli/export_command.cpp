@@ -1,5 +1,6 @@
-// `mrta export nav2 --plan PLAN.json --scenario FILE --out DIR`: one YAML file
-// per robot (DIR/robot_<k>.yaml) of its ordered poses for a Nav2 fleet.
+// `mrta export nav2 --plan PLAN.json --scenario FILE --out DIR [--grid-resolution M]`:
+// one YAML file per robot (DIR/robot_<k>.yaml) of its ordered poses for a Nav2
+// fleet: the legs `mrta rollout` drives (the grid picks a free tour's entry).
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 #include "env/rollout/nav2_export.hpp"
+#include "env/rollout/rollout.hpp"
 
 namespace mrta::cli {
 
@@ -17,6 +19,7 @@ struct ExportArgs {
   std::string plan;
   std::string scenario;
   std::string out;
+  double resolution = rollout::RolloutDef{}.grid.resolution;
 };
 }  // namespace
 
@@ -28,17 +31,26 @@ void add_export(CLI::App& app) {
   nav2->add_option("--plan", args->plan, "Plan: the output of `mrta solve --scenario FILE --json`")->required();
   nav2->add_option("--scenario", args->scenario, "The scenario the plan was made for")->required();
   nav2->add_option("--out", args->out, "Folder to write robot_<k>.yaml into (created if absent)")->required();
+  nav2->add_option("--grid-resolution", args->resolution,
+                   "Cell side of the grid that picks a free tour's entry, m (as `mrta rollout --grid-resolution`)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   nav2->callback([args] {
     const rollout::Scenario scenario = rollout::load_scenario(args->scenario);
     const rollout::RolloutPlan plan = rollout::read_plan(args->plan, scenario);
     std::error_code ec;
     std::filesystem::create_directories(args->out, ec);
     if (ec) throw Error(args->out + ": cannot create the folder: " + ec.message());
+    rollout::GridDef grid_def = rollout::RolloutDef{}.grid;
+    grid_def.resolution = args->resolution;
+    const rollout::OccupancyGrid grid(scenario, grid_def);
     for (std::size_t k = 0; k < plan.routes.size(); ++k) {
+      const int robot = static_cast<int>(k);
+      const rollout::RobotLegs legs = rollout::robot_legs(scenario, plan, grid, robot);
       const std::filesystem::path file = std::filesystem::path(args->out) / fmt::format("robot_{}.yaml", k);
-      write_file_atomically(file, rollout::nav2_yaml(scenario, plan, static_cast<int>(k)));
-      std::cout << fmt::format("{}: robot {}, {} waypoints{}\n", file.string(), k, plan.routes[k].size(),
-                               plan.return_to_start ? " and the return to its start" : "");
+      write_file_atomically(file, rollout::nav2_yaml(scenario, legs, robot));
+      std::cout << fmt::format("{}: robot {}, {} waypoints in {} poses\n", file.string(), k, legs.planned.size(),
+                               legs.legs.size());
     }
   });
 }

@@ -1,6 +1,7 @@
 // `mrta rollout --scenario FILE --plan PLAN.json [--json] [--plot FILE.svg] [--trace FILE.csv]
 //   [--time-limit S] [--grid-resolution M]`
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <iostream>
 
@@ -23,22 +24,46 @@ struct RolloutArgs {
   double resolution = rollout::RolloutDef{}.grid.resolution;
 };
 
+// "waypoint 3", "the shared depot (waypoint 16)", "the loop back to waypoint 3", "its start".
+std::string describe(rollout::LegKind kind, int waypoint) {
+  switch (kind) {
+    case rollout::LegKind::visit: return fmt::format("waypoint {}", waypoint);
+    case rollout::LegKind::depot: return fmt::format("the shared depot (waypoint {})", waypoint);
+    case rollout::LegKind::close: return fmt::format("the loop back to waypoint {}", waypoint);
+    case rollout::LegKind::start: return "its start";
+  }
+  return "";
+}
+
+// The legs in one line: "16 (depot) -> 3 -> 5 -> 16 (close)"; "start" is the dock.
+std::string legs_line(const std::vector<rollout::Leg>& legs) {
+  std::string line;
+  for (const auto& leg : legs) {
+    if (!line.empty()) line += " -> ";
+    line += leg.kind == rollout::LegKind::start ? "start" : std::to_string(leg.waypoint);
+    if (leg.kind == rollout::LegKind::depot || leg.kind == rollout::LegKind::close)
+      line += fmt::format(" ({})", rollout::to_string(leg.kind));
+  }
+  return line.empty() ? "stays at its dock" : line;
+}
+
 void print_summary(const rollout::Report& report) {
   std::cout << fmt::format("{}: makespan {:.1f} s, {} contacts, min separation {:.3f} m{}\n", report.scenario,
                            report.makespan_s, report.collisions.size(), report.min_separation_m,
                            report.time_limit_reached ? fmt::format(" (time limit {:.0f} s reached)", report.time_limit_s) : "");
   for (std::size_t k = 0; k < report.robots.size(); ++k) {
     const auto& r = report.robots[k];
-    std::cout << fmt::format("  robot {}: {}/{} waypoints, {:.2f} m, {}\n", k, r.visited.size(), r.planned.size(),
-                             r.distance_m, r.completion_s ? fmt::format("done at {:.1f} s", *r.completion_s) : "not done");
+    std::cout << fmt::format("  robot {}: {}/{} waypoints, {:.2f} m, {}{}\n", k, r.visited.size(), r.planned.size(),
+                             r.distance_m, r.completion_s ? fmt::format("done at {:.1f} s", *r.completion_s) : "not done",
+                             r.out_of_order.empty() ? "" : fmt::format(", out of order: {}", fmt::join(r.out_of_order, " ")));
+    std::cout << fmt::format("    legs: {}\n", legs_line(r.legs));
   }
   for (const auto& c : report.collisions)
     std::cout << fmt::format("  contact at {:.1f} s: robot {} with {}{}\n", c.time_s, c.robot, c.with,
                              c.other >= 0 ? fmt::format(" {}", c.other) : "");
   for (const auto& s : report.stops)
     std::cout << fmt::format("  robot {} gave up on {} at ({:.2f}, {:.2f}), {:.1f} s: {}\n", s.robot,
-                             s.waypoint >= 0 ? fmt::format("waypoint {}", s.waypoint) : "its start", s.x, s.y,
-                             s.time_s, s.reason);
+                             describe(s.leg, s.waypoint), s.x, s.y, s.time_s, s.reason);
 }
 
 }  // namespace

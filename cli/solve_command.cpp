@@ -2,8 +2,8 @@
 //   [--planner NAME] [--objective sum|max] [--min-per-robot M] [--depot INDEX | --starts FILE]
 //   [--open] [--distance euclidean|tsplib] [--refine BUDGET] [--search-budget BUDGET]
 //   [--json] [--plot FILE.svg]`
-// `mrta solve --scenario FILE [--from-starts] [--distance euclidean|grid] [--grid-resolution M] ...`:
-//   a rollout scenario's waypoints, one robot per start pose (env/rollout/).
+// `mrta solve --scenario FILE [--from-starts | --depot INDEX] [--distance euclidean|grid]
+//   [--grid-resolution M] ...`: a rollout scenario's waypoints, one robot per start pose (env/rollout/).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -17,6 +17,7 @@
 #include "env/generators.hpp"
 #include "env/loaders.hpp"
 #include "env/rollout/grid.hpp"
+#include "env/rollout/map_sites.hpp"
 #include "env/rollout/rollout.hpp"
 #include "learners/agent_allocator.hpp"
 #include "solvers/allocator.hpp"
@@ -170,9 +171,10 @@ void add_solve(CLI::App& app) {
                   "With --allocator search: its BUDGET, rounds or time (default: 1000 rounds)");
   auto* scenario = cmd->add_option("--scenario", args->scenario_file,
                                    "Solve a rollout scenario's waypoints (JSON), one robot per start pose");
-  scenario->excludes(instance)->excludes(random)->excludes(starts)->excludes(depot);
+  scenario->excludes(instance)->excludes(random)->excludes(starts);
   cmd->add_flag("--from-starts", args->from_starts, "With --scenario: tours leave from the robots' start poses (fixed depots)")
-      ->needs(scenario);
+      ->needs(scenario)
+      ->excludes(depot);
   cmd->add_option("--grid-resolution", args->grid_resolution, "With --distance grid: cell side of the occupancy grid, m")
       ->needs(scenario)
       ->check(CLI::PositiveNumber)
@@ -203,11 +205,14 @@ void add_solve(CLI::App& app) {
     def.problem = problem_of(*args, instance);
     def.metric = grid ? Metric::euclidean : parse_metric(args->distance);
     def.seed = args->seed;
+    // A scenario's allocator sees the workspace frame, as an agent trained on that map (`train --scenario`) did.
+    if (scenario) def.frame = rollout::workspace_frame(*scenario);
     def.samples = args->samples;
     if (!args->refine.empty()) def.refine = parse_search_budget(args->refine);
     if (!args->search_budget.empty() && def.allocator != "search")
       throw Error("solve: --search-budget is for --allocator search (to improve another allocator's plan: --refine)");
-    // --distance grid: obstacle-aware path lengths in place of the Euclidean matrix.
+    // --distance grid: obstacle-aware path lengths in place of the Euclidean matrix,
+    // over the waypoints only unless the docks are the depots (a shared depot is a waypoint).
     std::optional<DistanceMatrix> grid_dist;
     if (grid) {
       rollout::GridDef grid_def = rollout::RolloutDef{}.grid;

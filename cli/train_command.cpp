@@ -85,6 +85,8 @@ void add_train(CLI::App& app) {
         for (const auto& [key, value] : parse_agent_options(option)) def.agent_options[key] = value;
     }
     Trainer trainer(def);
+    if (const SitePool* sites = trainer.sites(); sites && !args->quiet)
+      std::cerr << fmt::format("map {}: {} sites, {} distances\n", sites->name, sites->size(), def.distance);
     Progress progress("train " + def.agent, def.steps, stderr, args->quiet);
     trainer.run(args->out, args->resume, &progress);
     const auto& last = trainer.metrics().back();

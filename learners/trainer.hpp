@@ -53,6 +53,7 @@ class Trainer {
   int step() const { return step_; }
   Agent& agent() { return *agent_; }
   const TrainDef& def() const { return def_; }
+  const SitePool* sites() const { return sites_.get(); }  // the map's site pool, or null
   const std::vector<MetricsRow>& metrics() const { return metrics_; }
 
   // Checkpoints of this trainer's state (agent + optimiser + step) into `dir`.

@@ -15,37 +15,38 @@ std::string yaml_float(double v) {
 }
 }  // namespace
 
-std::vector<ExportPose> export_poses(const Scenario& scenario, const RolloutPlan& plan, int robot) {
+std::vector<ExportPose> export_poses(const Scenario& scenario, const RobotLegs& legs, int robot) {
   const Pose& start = scenario.starts.at(static_cast<std::size_t>(robot));
   std::vector<ExportPose> poses;
   double x = start.x, y = start.y;
-  auto add = [&](int waypoint, double px, double py, std::optional<double> heading) {
+  for (const Leg& leg : legs.legs) {
+    const double px = leg.target.x, py = leg.target.y;
     // Without a required heading, face the way the robot came in (keeps Nav2 from spinning on arrival).
-    const double yaw = heading ? *heading : (px == x && py == y) ? (poses.empty() ? start.yaw : poses.back().yaw)
-                                                                 : std::atan2(py - y, px - x);
-    poses.push_back({waypoint, px, py, std::remainder(yaw, 2.0 * M_PI)});
+    const double yaw = leg.heading ? *leg.heading
+                       : (px == x && py == y) ? (poses.empty() ? start.yaw : poses.back().yaw)
+                                              : std::atan2(py - y, px - x);
+    poses.push_back({leg.kind, leg.waypoint, px, py, std::remainder(yaw, 2.0 * M_PI)});
     x = px;
     y = py;
-  };
-  for (int w : plan.routes.at(static_cast<std::size_t>(robot))) {
-    const Waypoint& p = scenario.waypoints.at(static_cast<std::size_t>(w));
-    add(w, p.x, p.y, p.heading);
   }
-  if (plan.return_to_start) add(-1, start.x, start.y, start.yaw);
   return poses;
 }
 
-std::string nav2_yaml(const Scenario& scenario, const RolloutPlan& plan, int robot) {
-  const std::vector<ExportPose> poses = export_poses(scenario, plan, robot);
+std::string nav2_yaml(const Scenario& scenario, const RobotLegs& legs, int robot) {
+  const std::vector<ExportPose> poses = export_poses(scenario, legs, robot);
   std::string out = fmt::format(
       "# mrta export nav2: robot {} of scenario \"{}\", {} poses in visiting order.\n"
       "# \"poses\" is a list of geometry_msgs/PoseStamped: the goal of nav2_msgs/action/FollowWaypoints.\n"
+      "# legs: visit = a planned waypoint, depot = out to the shared depot,\n"
+      "# close = back to where the tour began (the depot or its entry waypoint), start = back to the dock.\n"
       "robot: {}\n"
       "frame_id: map\n",
       robot, scenario.name, poses.size(), robot);
   out += "waypoints: [";
   for (std::size_t i = 0; i < poses.size(); ++i)
     out += (i ? ", " : "") + (poses[i].waypoint >= 0 ? std::to_string(poses[i].waypoint) : std::string("start"));
+  out += "]\nlegs: [";
+  for (std::size_t i = 0; i < poses.size(); ++i) out += (i ? ", " : "") + std::string(to_string(poses[i].leg));
   out += "]\n";
   out += poses.empty() ? "poses: []\n" : "poses:\n";
   for (const auto& p : poses)

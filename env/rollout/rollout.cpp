@@ -61,16 +61,11 @@ struct ContactRecorder : b2ContactListener {
 
 enum class Mode { plan_leg, drive, turn, done };
 
-struct Leg {
-  int waypoint = -1;  // -1: back to the start
-  Point target;
-  std::optional<double> heading;
-};
-
 struct RobotState {
   b2Body* body = nullptr;
   std::vector<Leg> legs;
   std::size_t leg = 0;
+  std::vector<char> seen;  // per planned position: visited yet
   Mode mode = Mode::plan_leg;
   std::vector<Point> path;
   std::size_t segment = 0;  // progress along `path`
@@ -249,9 +244,25 @@ RolloutPlan parse_plan(const json& document, const std::string& source, const Sc
     }
     plan.routes.push_back(std::move(route));
   }
-  const bool starts = document.contains("depot") && document["depot"] == "starts";
-  const bool open = document.contains("open") && document["open"] == true;
-  plan.return_to_start = starts && !open;
+  if (document.contains("depot")) {
+    const json& d = document["depot"];
+    const std::string name = d.is_string() ? d.get<std::string>() : "";
+    if (name == "starts") {
+      plan.depot = DepotKind::starts;
+    } else if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos) {
+      plan.depot = DepotKind::shared;
+      plan.depot_index = name.size() <= 9 ? std::stoi(name) : n;  // 10 digits or more would overflow: outside anyway
+      if (plan.depot_index >= n) fail(fmt::format("depot {} is outside the waypoints 0..{}", name, n - 1));
+      if (seen[static_cast<std::size_t>(plan.depot_index)] >= 0)
+        fail(fmt::format("route {} lists the shared depot {}", seen[static_cast<std::size_t>(plan.depot_index)], name));
+    } else if (name != "none") {
+      fail(fmt::format("\"depot\" is {}: expected \"none\", \"starts\" or a waypoint index such as \"0\"", d.dump()));
+    }
+  }
+  if (document.contains("open")) {
+    if (!document["open"].is_boolean()) fail("\"open\" must be true or false");
+    plan.open = document["open"].get<bool>();
+  }
   return plan;
 }
 
@@ -272,14 +283,18 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
 
   Report report;
   report.scenario = scenario.name;
-  double longest = 0.0;  // straight-line tour length, m
+  report.robots.resize(static_cast<std::size_t>(robots));
+  double longest = 0.0;  // the longest robot's legs as straight lines, m
   for (int k = 0; k < robots; ++k) {
+    RobotReport& out = report.robots[static_cast<std::size_t>(k)];
+    RobotLegs asked = robot_legs(scenario, plan, grid, k);
+    out.planned = std::move(asked.planned);
+    out.legs = std::move(asked.legs);
     double length = 0.0;
     Point at{scenario.starts[static_cast<std::size_t>(k)].x, scenario.starts[static_cast<std::size_t>(k)].y};
-    for (int w : plan.routes[static_cast<std::size_t>(k)]) {
-      const Point next{scenario.waypoints[static_cast<std::size_t>(w)].x, scenario.waypoints[static_cast<std::size_t>(w)].y};
-      length += std::hypot(next.x - at.x, next.y - at.y);
-      at = next;
+    for (const Leg& leg : out.legs) {
+      length += std::hypot(leg.target.x - at.x, leg.target.y - at.y);
+      at = leg.target;
     }
     longest = std::max(longest, length);
   }
@@ -312,7 +327,6 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
     }
   }
   std::vector<RobotState> state(static_cast<std::size_t>(robots));
-  report.robots.resize(static_cast<std::size_t>(robots));
   for (int k = 0; k < robots; ++k) {
     const Pose& s = scenario.starts[static_cast<std::size_t>(k)];
     b2BodyDef bd;
@@ -329,13 +343,9 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
     fd.density = 1.0f;
     fd.friction = 0.3f;
     r.body->CreateFixture(&fd);
-    for (int wp : plan.routes[static_cast<std::size_t>(k)]) {
-      const Waypoint& p = scenario.waypoints[static_cast<std::size_t>(wp)];
-      r.legs.push_back({wp, {p.x, p.y}, p.heading});
-    }
-    if (plan.return_to_start) r.legs.push_back({-1, {s.x, s.y}, std::nullopt});
+    r.legs = report.robots[static_cast<std::size_t>(k)].legs;
+    r.seen.assign(report.robots[static_cast<std::size_t>(k)].planned.size(), 0);
     r.last = {s.x, s.y};
-    report.robots[static_cast<std::size_t>(k)].planned = plan.routes[static_cast<std::size_t>(k)];
     report.robots[static_cast<std::size_t>(k)].trajectory.push_back(r.last);
   }
 
@@ -345,18 +355,37 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
   auto give_up = [&](int k, const std::string& reason) {
     RobotState& r = state[static_cast<std::size_t>(k)];
     const Pose p = pose_of(r.body);
-    const int wp = r.legs[r.leg].waypoint;
-    report.stops.push_back({k, wp, clock, p.x, p.y, reason});
-    if (wp >= 0) report.robots[static_cast<std::size_t>(k)].missed.push_back(wp);
+    const Leg& leg = r.legs[r.leg];
+    report.stops.push_back({k, leg.kind, leg.waypoint, clock, p.x, p.y, reason});
     ++r.leg;
     r.mode = Mode::plan_leg;
   };
+  // The physical check of a visit, at every physics step: which of its own
+  // planned waypoints each robot is on, facing the required way.
+  auto observe_visits = [&] {
+    for (int k = 0; k < robots; ++k) {
+      RobotState& r = state[static_cast<std::size_t>(k)];
+      RobotReport& out = report.robots[static_cast<std::size_t>(k)];
+      const Pose p = pose_of(r.body);
+      for (std::size_t i = 0; i < out.planned.size(); ++i) {
+        if (r.seen[i]) continue;
+        const Waypoint& w = scenario.waypoints[static_cast<std::size_t>(out.planned[i])];
+        if (std::hypot(w.x - p.x, w.y - p.y) > def.position_tolerance) continue;
+        if (w.heading && std::abs(wrap(*w.heading - p.yaw)) > def.heading_tolerance) continue;
+        r.seen[i] = 1;
+        out.visited.push_back(out.planned[i]);
+      }
+    }
+  };
+  observe_visits();  // a robot may start on one of its waypoints
   auto separation = [&] {
     double gap = std::numeric_limits<double>::infinity();
     for (int a = 0; a < robots; ++a)
       for (int b = a + 1; b < robots; ++b) {
-        const b2Vec2 d = state[static_cast<std::size_t>(a)].body->GetPosition() - state[static_cast<std::size_t>(b)].body->GetPosition();
-        gap = std::min(gap, static_cast<double>(d.Length()) - 2.0 * model.radius);
+        const b2Body* ba = state[static_cast<std::size_t>(a)].body;
+        const b2Body* bb = state[static_cast<std::size_t>(b)].body;
+        if (!ba->IsEnabled() || !bb->IsEnabled()) continue;  // off the floor at the shared depot
+        gap = std::min(gap, static_cast<double>((ba->GetPosition() - bb->GetPosition()).Length()) - 2.0 * model.radius);
       }
     return gap;
   };
@@ -405,7 +434,7 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
               continue;
             }
             r.path = std::move(*path);
-            out.legs.push_back(r.path);
+            out.paths.push_back(r.path);
             r.segment = 0;
             r.mode = Mode::drive;
             r.best_distance = std::numeric_limits<double>::infinity();
@@ -413,11 +442,15 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
           }
           const Leg& leg = r.legs[r.leg];
           const double distance = std::hypot(leg.target.x - p.x, leg.target.y - p.y);
-          if (r.mode == Mode::drive && distance <= def.position_tolerance) r.mode = Mode::turn;
+          // Turning in place can drift a little: back to driving if it leaves the
+          // tolerance, so a leg ends only where the visit check would count it.
+          r.mode = distance <= def.position_tolerance ? Mode::turn : Mode::drive;
           if (r.mode == Mode::turn) {
             const double err = leg.heading ? wrap(*leg.heading - p.yaw) : 0.0;
             if (std::abs(err) <= def.heading_tolerance && std::abs(r.omega) <= model.max_angular_accel * control_dt) {
-              if (leg.waypoint >= 0) out.visited.push_back(leg.waypoint);
+              // The shared depot is one pose: a robot home there leaves the floor, or
+              // the first one back would keep every other from closing its loop.
+              if (leg.kind == LegKind::close && plan.depot == DepotKind::shared) r.body->SetEnabled(false);
               ++r.leg;
               r.mode = Mode::plan_leg;
               continue;
@@ -454,8 +487,8 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
           // stops giving way to robots of higher index (they still avoid it).
           const bool assertive = clock - r.best_time > def.yield_time;
           for (int o = 0; o < robots; ++o)
-            if (o != k && !(assertive && o > k)) {
-              const b2Body* b = state[static_cast<std::size_t>(o)].body;
+            if (const b2Body* b = state[static_cast<std::size_t>(o)].body;
+                o != k && !(assertive && o > k) && b->IsEnabled()) {
               problem.others.push_back({b->GetPosition().x, b->GetPosition().y, b->GetLinearVelocity().x,
                                         b->GetLinearVelocity().y});
             }
@@ -483,6 +516,7 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
       if (step % def.control_every == 0) report.robots[static_cast<std::size_t>(k)].trajectory.push_back(now);
     }
     if (robots > 1) report.min_separation_m = std::min(report.min_separation_m, separation());
+    observe_visits();
   }
 
   report.simulated_s = clock;
@@ -492,14 +526,16 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
     RobotReport& out = report.robots[static_cast<std::size_t>(k)];
     out.final_pose = pose_of(state[static_cast<std::size_t>(k)].body);
     report.makespan_s = std::max(report.makespan_s, out.completion_s.value_or(clock));
-    // Out of order: a completed waypoint whose planned position is below an earlier completed one's.
-    int last_position = -1;
-    for (int wp : out.visited) {
-      const int position = static_cast<int>(std::find(out.planned.begin(), out.planned.end(), wp) - out.planned.begin());
-      if (position < last_position) out.out_of_order.push_back(wp);
-      last_position = std::max(last_position, position);
-    }
-    report.all_visited &= out.missed.empty() && out.visited.size() == out.planned.size();
+    auto position = [&](int wp) { return std::find(out.planned.begin(), out.planned.end(), wp) - out.planned.begin(); };
+    // Out of order: visited before a waypoint planned ahead of it that was visited later.
+    for (std::size_t i = 0; i < out.visited.size(); ++i)
+      if (std::any_of(out.visited.begin() + static_cast<std::ptrdiff_t>(i) + 1, out.visited.end(),
+                      [&](int later) { return position(later) < position(out.visited[i]); }))
+        out.out_of_order.push_back(out.visited[i]);
+    const auto& seen = state[static_cast<std::size_t>(k)].seen;
+    for (std::size_t i = 0; i < out.planned.size(); ++i)
+      if (!seen[i]) out.missed.push_back(out.planned[i]);
+    report.all_visited &= out.missed.empty();
   }
   return report;
 }
@@ -515,10 +551,14 @@ nlohmann::json to_json(const Report& report) {
     collisions.push_back({{"time_s", round(c.time_s)}, {"robot", c.robot}, {"with", c.with}, {"other", c.other},
                           {"x", round(c.x)}, {"y", round(c.y)}});
   }
+  auto waypoint_of = [](int waypoint) { return waypoint < 0 ? json("start") : json(waypoint); };
   for (std::size_t k = 0; k < report.robots.size(); ++k) {
     const RobotReport& r = report.robots[k];
+    json legs = json::array();
+    for (const Leg& leg : r.legs) legs.push_back({{"leg", std::string(to_string(leg.kind))}, {"waypoint", waypoint_of(leg.waypoint)}});
     robots.push_back({{"robot", k},
                       {"planned", r.planned},
+                      {"legs", legs},
                       {"visited", r.visited},
                       {"missed", r.missed},
                       {"out_of_order", r.out_of_order},
@@ -529,7 +569,8 @@ nlohmann::json to_json(const Report& report) {
   }
   for (const auto& s : report.stops)
     stops.push_back({{"robot", s.robot},
-                     {"waypoint", s.waypoint < 0 ? json("start") : json(s.waypoint)},
+                     {"leg", std::string(to_string(s.leg))},
+                     {"waypoint", waypoint_of(s.waypoint)},
                      {"time_s", round(s.time_s)},
                      {"x", round(s.x)},
                      {"y", round(s.y)},
@@ -581,7 +622,7 @@ std::string rollout_svg(const Scenario& scenario, const Report& report) {
     const char* colour = colours[k % 8];
     const RobotReport& r = report.robots[k];
     svg += fmt::format("<g id=\"robot{}\">\n", k);
-    for (const auto& leg : r.legs) {
+    for (const auto& leg : r.paths) {
       std::string points;
       for (const auto& p : leg) points += fmt::format("{:.1f},{:.1f} ", X(p.x), Y(p.y));
       svg += fmt::format("<polyline class=\"planned\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-dasharray=\"4 3\" opacity=\"0.6\"/>\n",

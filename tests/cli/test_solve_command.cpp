@@ -2,6 +2,7 @@
 // code 2 with a clear message for every kind of bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -113,6 +114,57 @@ TEST(SolveCommand, SharedDepotAndStartsAreNeverListedInRoutes) {
   int listed = 0;
   for (const auto& route : j["routes"]) listed += static_cast<int>(route.size());
   EXPECT_EQ(listed, 30);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SolveCommand, ScenarioWithASharedDepotSolvesOnGridDistancesAndRollsOut) {
+  // A wall from y = 2 to 5 splits the room; depot 0 is south of it.
+  const auto dir = test::scratch_dir("scenario-depot");
+  const auto scenario = dir / "room.json";
+  write(scenario, R"({"workspace": {"width": 8, "height": 6},
+    "obstacles": [{"type": "rectangle", "center": [4, 3.5], "size": [0.4, 3]}],
+    "robots": [{"x": 1, "y": 1, "yaw_deg": 0}, {"x": 7, "y": 5, "yaw_deg": 180}],
+    "waypoints": [{"x": 4, "y": 1}, {"x": 3, "y": 3.5}, {"x": 5, "y": 3.5}, {"x": 2, "y": 5}, {"x": 6, "y": 5}]})");
+  const auto solved = run_cli("solve --scenario '" + scenario.string() + "' --depot 0 --distance grid --json");
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  const auto plan = nlohmann::json::parse(solved.out);
+  EXPECT_EQ(plan["depot"], "0");
+  EXPECT_TRUE(plan["starts"].empty());  // grid distances over the waypoints only
+  int listed = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& route = plan["routes"][k];
+    listed += static_cast<int>(route.size());
+    for (int node : route) EXPECT_NE(node, 0);
+    // Around the wall: never shorter than the straight closed tour from the depot.
+    auto at = [&](int node) { return plan["coordinates"][static_cast<std::size_t>(node)]; };
+    auto dist = [&](int a, int b) {
+      return std::hypot(at(a)[0].get<double>() - at(b)[0].get<double>(), at(a)[1].get<double>() - at(b)[1].get<double>());
+    };
+    double straight = 0;
+    int previous = 0;
+    for (int node : route) {
+      straight += dist(previous, node);
+      previous = node;
+    }
+    straight += dist(previous, 0);
+    EXPECT_GE(plan["route_lengths"][k].get<double>(), straight - 1e-9) << k;
+  }
+  EXPECT_EQ(listed, 4);
+  write(dir / "plan.json", solved.out);
+
+  const auto rolled = run_cli("rollout --scenario '" + scenario.string() + "' --plan '" + (dir / "plan.json").string() + "' --json");
+  ASSERT_EQ(rolled.exit_code, 0) << rolled.err;
+  const auto report = nlohmann::json::parse(rolled.out);
+  EXPECT_TRUE(report["all_visited"]) << rolled.out;
+  EXPECT_TRUE(report["stops"].empty()) << rolled.out;  // the first robot home leaves the depot free for the next
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& legs = report["robots"][k]["legs"];
+    if (plan["routes"][k].empty()) continue;
+    EXPECT_EQ(legs.front(), nlohmann::json::parse(R"({"leg": "depot", "waypoint": 0})")) << rolled.out;
+    EXPECT_EQ(legs.back(), nlohmann::json::parse(R"({"leg": "close", "waypoint": 0})")) << rolled.out;
+    EXPECT_EQ(legs.size(), plan["routes"][k].size() + 2);
+  }
+  expect_bad_input("solve --scenario '" + scenario.string() + "' --from-starts --depot 0", "excludes --from-starts");
   std::filesystem::remove_all(dir);
 }
 

@@ -1,6 +1,7 @@
 // The Box2D rollout: physics facts (time bounds, contacts or separation),
-// determinism, unreachable waypoints, and `mrta rollout` / `mrta solve
-// --scenario` end to end on the shipped warehouse.
+// determinism, unreachable waypoints, the legs of every depot mode, visits as
+// observations (out of order), and `mrta rollout` / `mrta solve --scenario`
+// end to end on the shipped warehouse.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,6 +37,23 @@ std::string corridor(double width) {
     "waypoints": [{{"x": 7.0, "y": {1}}}, {{"x": 1.0, "y": {1}}}]}})",
                      width, width / 2);
 }
+
+// An empty 8 × 6 m room with one robot at (1, 1) facing east, and these waypoints.
+Scenario room(const std::string& waypoints) {
+  return scenario_of(R"({"workspace": {"width": 8, "height": 6}, "robots": [{"x": 1, "y": 1, "yaw_deg": 0}], "waypoints": )" +
+                     waypoints + "}");
+}
+std::vector<LegKind> kinds(const std::vector<Leg>& legs) {
+  std::vector<LegKind> out;
+  for (const auto& leg : legs) out.push_back(leg.kind);
+  return out;
+}
+std::vector<int> targets(const std::vector<Leg>& legs) {
+  std::vector<int> out;
+  for (const auto& leg : legs) out.push_back(leg.waypoint);
+  return out;
+}
+double distance_to(const Pose& p, double x, double y) { return std::hypot(p.x - x, p.y - y); }
 }  // namespace
 
 TEST(Rollout, SingleRobotTakesAtLeastDistanceOverTopSpeedPlusTurns) {
@@ -43,7 +61,7 @@ TEST(Rollout, SingleRobotTakesAtLeastDistanceOverTopSpeedPlusTurns) {
   const Scenario s = scenario_of(R"({"workspace": {"width": 6, "height": 5},
     "robots": [{"x": 1, "y": 1, "yaw_deg": 0}],
     "waypoints": [{"x": 5, "y": 1, "heading_deg": 90}, {"x": 5, "y": 4}]})");
-  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1]]})", s));
+  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1]], "depot": "starts", "open": true})", s));
   ASSERT_TRUE(r.all_visited);
   ASSERT_TRUE(r.robots[0].completion_s);
   EXPECT_EQ(r.robots[0].visited, (std::vector<int>{0, 1}));
@@ -106,7 +124,7 @@ TEST(Rollout, UnreachableWaypointIsReportedNotLoopedOn) {
                   {"type": "rectangle", "center": [6, 3], "size": [0.2, 2]}],
     "robots": [{"x": 1, "y": 1}],
     "waypoints": [{"x": 2, "y": 1}, {"x": 5, "y": 3}, {"x": 2, "y": 4}]})");
-  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1, 2]]})", s));
+  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1, 2]], "depot": "starts", "open": true})", s));
   EXPECT_EQ(r.robots[0].visited, (std::vector<int>{0, 2}));
   EXPECT_EQ(r.robots[0].missed, (std::vector<int>{1}));
   EXPECT_FALSE(r.all_visited);
@@ -126,7 +144,7 @@ TEST(Rollout, TimeLimitStopsAndSaysWhere) {
     "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 9, "y": 1}, {"x": 9, "y": 2}]})");
   RolloutDef def;
   def.time_limit = 5;
-  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1]]})", s), def);
+  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1]], "depot": "starts", "open": true})", s), def);
   EXPECT_TRUE(r.time_limit_reached);
   EXPECT_FALSE(r.robots[0].completion_s);
   EXPECT_EQ(r.robots[0].missed, (std::vector<int>{0, 1}));
@@ -134,6 +152,86 @@ TEST(Rollout, TimeLimitStopsAndSaysWhere) {
   EXPECT_EQ(r.stops[0].reason, "time limit");
   EXPECT_GT(r.stops[0].x, 1.5);
   EXPECT_LT(r.stops[0].x, 1 + 5 * 0.26 + 0.01);
+}
+
+TEST(Rollout, FreeClosedTourEntersAtTheNearestWaypointAndClosesTheLoop) {
+  // The cycle 0 -> 1 -> 2 -> 0; waypoint 1 is 1 m from the dock, so the robot
+  // drives 1 -> 2 -> 0 -> 1: 1 + 4 + 3 + 5 m.
+  const Scenario s = room(R"([{"x": 6, "y": 4}, {"x": 2, "y": 1}, {"x": 6, "y": 1}])");
+  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1, 2]], "depot": "none", "open": false})", s));
+  const RobotReport& robot = r.robots[0];
+  EXPECT_EQ(robot.planned, (std::vector<int>{1, 2, 0}));
+  EXPECT_EQ(kinds(robot.legs), (std::vector<LegKind>{LegKind::visit, LegKind::visit, LegKind::visit, LegKind::close}));
+  EXPECT_EQ(targets(robot.legs), (std::vector<int>{1, 2, 0, 1}));
+  ASSERT_TRUE(r.all_visited);
+  EXPECT_EQ(robot.visited, (std::vector<int>{1, 2, 0}));
+  EXPECT_TRUE(robot.out_of_order.empty());
+  EXPECT_NEAR(robot.distance_m, 13.0, 0.4);
+  EXPECT_LT(distance_to(robot.final_pose, 2, 1), 0.12);  // back at its entry
+  const auto j = to_json(r);
+  EXPECT_EQ(j["robots"][0]["planned"], nlohmann::json::parse("[1, 2, 0]"));
+  EXPECT_EQ(j["robots"][0]["legs"][3], nlohmann::json::parse(R"({"leg": "close", "waypoint": 1})"));
+}
+
+TEST(Rollout, FreeOpenTourStartsFromTheNearerEnd) {
+  // The path 0 - 1 listed from its far end: driven 1 -> 0 (2.24 + 4.12 m, not 5.83 + 4.12).
+  const Scenario s = room(R"([{"x": 6, "y": 4}, {"x": 2, "y": 3}])");
+  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1]], "depot": "none", "open": true})", s));
+  const RobotReport& robot = r.robots[0];
+  EXPECT_EQ(robot.planned, (std::vector<int>{1, 0}));
+  EXPECT_EQ(kinds(robot.legs), (std::vector<LegKind>{LegKind::visit, LegKind::visit}));  // no loop to close
+  ASSERT_TRUE(r.all_visited);
+  EXPECT_EQ(robot.visited, (std::vector<int>{1, 0}));
+  EXPECT_NEAR(robot.distance_m, std::hypot(1, 2) + std::hypot(4, 1), 0.3);
+  EXPECT_LT(distance_to(robot.final_pose, 6, 4), 0.12);
+}
+
+TEST(Rollout, SharedDepotDrivesDockDepotRouteDepotAndAnEmptyRouteStaysDocked) {
+  // Depot 0 at (4, 1), facing north; robot 0 tours 1, 2 from it; robot 1 has nothing to do.
+  const Scenario s = scenario_of(R"({"workspace": {"width": 8, "height": 6},
+    "robots": [{"x": 1, "y": 1, "yaw_deg": 0}, {"x": 1, "y": 5, "yaw_deg": 0}],
+    "waypoints": [{"x": 4, "y": 1, "heading_deg": 90}, {"x": 4, "y": 4}, {"x": 7, "y": 4}]})");
+  const Report r = run_rollout(s, plan_of(R"({"routes": [[1, 2], []], "depot": "0", "open": false})", s));
+  const RobotReport& robot = r.robots[0];
+  EXPECT_EQ(kinds(robot.legs), (std::vector<LegKind>{LegKind::depot, LegKind::visit, LegKind::visit, LegKind::close}));
+  EXPECT_EQ(targets(robot.legs), (std::vector<int>{0, 1, 2, 0}));
+  EXPECT_EQ(robot.planned, (std::vector<int>{1, 2}));
+  ASSERT_TRUE(r.all_visited);
+  EXPECT_EQ(robot.visited, (std::vector<int>{1, 2}));  // the depot is not one of its waypoints
+  EXPECT_NEAR(robot.distance_m, 3 + 3 + 3 + std::hypot(3, 3), 0.4);
+  EXPECT_LT(distance_to(robot.final_pose, 4, 1), 0.12);
+  EXPECT_NEAR(std::remainder(robot.final_pose.yaw - M_PI / 2, 2 * M_PI), 0.0, 0.06);  // the depot's heading
+  const RobotReport& idle = r.robots[1];
+  EXPECT_TRUE(idle.legs.empty());
+  EXPECT_TRUE(idle.completed);
+  EXPECT_LT(idle.distance_m, 0.01);
+  const auto j = to_json(r);
+  EXPECT_EQ(j["robots"][0]["legs"][0], nlohmann::json::parse(R"({"leg": "depot", "waypoint": 0})"));
+  EXPECT_EQ(j["robots"][0]["legs"][3], nlohmann::json::parse(R"({"leg": "close", "waypoint": 0})"));
+}
+
+TEST(Rollout, PassingOverALaterWaypointIsAVisitOutOfOrder) {
+  // Planned 1, 0, 2 with 0 on the straight way to 1: it is visited on the way.
+  // Every leg is still driven: to 1, back to 0, then to 2.
+  const std::string plan = R"({"routes": [[1, 0, 2]], "depot": "starts", "open": true})";
+  {
+    const Scenario s = room(R"([{"x": 4, "y": 1}, {"x": 7, "y": 1}, {"x": 7, "y": 4}])");
+    const Report r = run_rollout(s, plan_of(plan, s));
+    const RobotReport& robot = r.robots[0];
+    EXPECT_EQ(robot.visited, (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(robot.out_of_order, (std::vector<int>{0}));
+    EXPECT_TRUE(robot.missed.empty());
+    EXPECT_TRUE(r.all_visited);
+    EXPECT_NEAR(robot.distance_m, 6 + 3 + std::hypot(3, 3), 0.4);
+    EXPECT_EQ(to_json(r)["robots"][0]["out_of_order"], nlohmann::json::parse("[0]"));
+  }
+  {
+    // Facing east over a waypoint that must be faced north is not a visit.
+    const Scenario s = room(R"([{"x": 4, "y": 1, "heading_deg": 90}, {"x": 7, "y": 1}, {"x": 7, "y": 4}])");
+    const Report r = run_rollout(s, plan_of(plan, s));
+    EXPECT_EQ(r.robots[0].visited, (std::vector<int>{1, 0, 2}));
+    EXPECT_TRUE(r.robots[0].out_of_order.empty());
+  }
 }
 
 TEST(Rollout, BadPlansAreErrorsNamingThePlan) {
@@ -144,6 +242,12 @@ TEST(Rollout, BadPlansAreErrorsNamingThePlan) {
   EXPECT_NE(error(R"({"routes": [[0], [5]]})").find("routes[1][0] = 5 is outside"), std::string::npos);
   EXPECT_NE(error(R"({"routes": [[0], [0]]})").find("waypoint 0 is on route 0 and again on route 1"), std::string::npos);
   EXPECT_NE(error(R"({"routes": [[0], [1]], "coordinates": [[0, 0], [1, 1]]})").find("coordinates[0]"), std::string::npos);
+  EXPECT_EQ(error(R"({"routes": [[0], []], "depot": "1"})"), "(no error)");
+  EXPECT_NE(error(R"({"routes": [[0], [1]], "depot": "1"})").find("route 1 lists the shared depot 1"), std::string::npos);
+  EXPECT_NE(error(R"({"routes": [[0], []], "depot": "2"})").find("depot 2 is outside the waypoints 0..1"), std::string::npos);
+  EXPECT_NE(error(R"({"routes": [[0], [1]], "depot": "dock"})").find("\"depot\" is \"dock\": expected"), std::string::npos);
+  EXPECT_NE(error(R"({"routes": [[0], [1]], "depot": 0})").find("\"depot\" is 0: expected"), std::string::npos);
+  EXPECT_NE(error(R"({"routes": [[0], [1]], "open": "yes"})").find("\"open\" must be true or false"), std::string::npos);
 }
 
 TEST(RolloutCommand, WarehousePlanFromSolveCompletesWithoutTouchingARack) {
@@ -171,6 +275,7 @@ TEST(RolloutCommand, WarehousePlanFromSolveCompletesWithoutTouchingARack) {
   for (std::size_t k = 0; k < 3; ++k) {
     const auto& robot = j["robots"][k];
     EXPECT_EQ(robot["visited"], plan_json["routes"][k]);  // in the planned order
+    EXPECT_EQ(robot["legs"].back(), nlohmann::json::parse(R"({"leg": "start", "waypoint": "start"})"));
     EXPECT_TRUE(robot["missed"].empty());
     EXPECT_GT(robot["distance_m"].get<double>(), 0.0);
     makespan = std::max(makespan, robot["completion_s"].get<double>());

@@ -1,0 +1,60 @@
+// solve(): what the allocator is shown (SolveDef::frame) and given distances.
+#include <gtest/gtest.h>
+
+#include "env/error.hpp"
+#include "solvers/allocator.hpp"
+#include "solvers/solve.hpp"
+
+namespace mrta {
+
+namespace {
+// Sends waypoint i to robot i mod K and remembers the points it was shown.
+class RecordingAllocator final : public Allocator {
+ public:
+  std::string_view name() const override { return "recording"; }
+  std::vector<int> allocate(const Points& points, const ProblemDef& problem, std::uint64_t) override {
+    seen = points;
+    std::vector<int> labels(static_cast<std::size_t>(points.rows()));
+    for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = static_cast<int>(i) % problem.robots;
+    return labels;
+  }
+  Points seen;
+};
+
+Instance four_points() {
+  Instance instance;
+  instance.name = "four";
+  instance.waypoints = Points(4, 2);
+  instance.waypoints << 2, 1, 4, 1, 2, 3, 4, 3;
+  return instance;
+}
+}  // namespace
+
+TEST(Solve, AllocatorSeesTheFittedUnitSquareOrTheGivenFrame) {
+  SolveDef def;
+  def.problem.robots = 2;
+  RecordingAllocator recorder;
+  solve(four_points(), def, recorder);
+  // Fitted: the minimum at the origin, the 2 m extent as the unit.
+  EXPECT_EQ(recorder.seen.row(3), Eigen::RowVector2d(1, 1));
+
+  def.frame = Normalisation{};
+  def.frame->scale = 20.0;  // a 20 m workspace from its corner
+  const Solution s = solve(four_points(), def, recorder);
+  EXPECT_EQ(recorder.seen.row(0), Eigen::RowVector2d(0.1, 0.05));
+  EXPECT_EQ(recorder.seen.row(3), Eigen::RowVector2d(0.2, 0.15));
+  // Costs stay in the instance's units whatever the frame.
+  EXPECT_DOUBLE_EQ(s.plan.route_lengths[0], 4.0);  // (2, 1) and (2, 3), there and back
+}
+
+TEST(Solve, GivenDistancesOfTheWrongSizeAreAnErrorNamingTheInstance) {
+  SolveDef def;
+  def.problem.robots = 2;
+  RecordingAllocator recorder;
+  const DistanceMatrix three(Points::Zero(3, 2));
+  EXPECT_THROW(solve(four_points(), def, recorder, three), Error);
+  const Solution s = solve(four_points(), def, recorder, DistanceMatrix::from_entries(4, std::vector<double>(16, 0.0), "zeros"));
+  EXPECT_EQ(s.plan.cost, 0.0);
+}
+
+}  // namespace mrta
