@@ -27,6 +27,8 @@ constexpr double bar_width = 20, bar_gap = 3, group_pad = 10, group_gap = 16;
 constexpr double title_column = 24;  // far left: the y axis title
 constexpr double axis_room = 62;     // per axis: its "axis starts at" note and tick labels
 constexpr double plot_height = 300, right_margin = 20;
+// Wider than this, the groups wrap onto further rows (each row the same axes as before the wrap).
+constexpr double max_row_width = 1600;
 constexpr double value_font = 10, method_font = 11, group_font = 12, reference_font = 10;
 // Groups share one y axis unless their largest values differ by more than this factor.
 constexpr double shared_axis_ratio = 3.0;
@@ -152,15 +154,18 @@ struct Layout {
   double method_label_y = 0, group_label_y = 0;
 };
 
-// One y axis and the groups it serves, drawn from x = `left`. Returns the panel's width.
-double draw_panel(std::string& svg, const std::vector<const BarGroup*>& groups, double left, const Layout& layout,
-                  const std::map<std::string, const char*>& colours) {
+Axis axis_of(const std::vector<const BarGroup*>& groups) {
   Extent extent;
   for (const BarGroup* g : groups) {
     const Extent e = extent_of(*g);
     if (!e.empty()) extent.add(e.lo), extent.add(e.hi);
   }
-  const Axis axis = axis_for(extent);
+  return axis_for(extent);
+}
+
+// One y axis and the groups it serves, drawn from x = `left`. Returns the panel's width.
+double draw_panel(std::string& svg, const std::vector<const BarGroup*>& groups, const Axis& axis, double left,
+                  const Layout& layout, const std::map<std::string, const char*>& colours) {
   auto y = [&](double v) {
     v = std::clamp(v, axis.lo, axis.hi);
     return layout.axis_y - (v - axis.lo) / (axis.hi - axis.lo) * plot_height;
@@ -281,16 +286,41 @@ std::string bar_chart_svg(const std::string& title, const std::string& value_lab
   if (any_error) notes.emplace_back("whiskers: ± 1 SD");
   if (own_axes) notes.emplace_back("each group has its own y axis (their values differ by more than 3×)");
 
-  // Panels: one for all groups, or one per group.
-  std::vector<std::vector<const BarGroup*>> panels;
-  for (const auto& group : groups)
-    if (own_axes || panels.empty())
-      panels.push_back({&group});
-    else
-      panels.front().push_back(&group);
-  double content = title_column;
-  for (const auto& panel : panels) content += panel_width(panel) + (own_axes ? 10.0 : 0.0);
-  if (groups.empty()) content += axis_room + 200;
+  // Panels: one for all groups, or one per group; then rows of panels no
+  // wider than max_row_width. A shared axis split over rows keeps its range,
+  // so bars compare across rows too.
+  struct Panel {
+    std::vector<const BarGroup*> groups;
+    Axis axis;
+  };
+  std::vector<const BarGroup*> all;
+  for (const auto& group : groups) all.push_back(&group);
+  const Axis shared = axis_of(all);
+  const double panel_gap = own_axes ? 10.0 : 0.0;
+  std::vector<std::vector<Panel>> rows;
+  double row_width = 0;  // own axes: the last row's panels and gaps
+  for (const auto& group : groups) {
+    if (own_axes) {
+      const double w = panel_width({&group});
+      if (rows.empty() || row_width + panel_gap + w > max_row_width) {
+        rows.emplace_back();
+        row_width = -panel_gap;
+      }
+      rows.back().push_back({{&group}, axis_of({&group})});
+      row_width += panel_gap + w;
+    } else {
+      std::vector<const BarGroup*> grown = rows.empty() ? std::vector<const BarGroup*>{} : rows.back().back().groups;
+      grown.push_back(&group);
+      if (rows.empty() || panel_width(grown) > max_row_width) rows.push_back({Panel{{}, shared}});
+      rows.back().back().groups.push_back(&group);
+    }
+  }
+  double content = title_column + (groups.empty() ? axis_room + 200 : 0.0);
+  for (const auto& row : rows) {
+    double w = title_column;
+    for (const auto& panel : row) w += panel_width(panel.groups) + panel_gap;
+    content = std::max(content, w);
+  }
   const double width = std::max(content + right_margin, title_column + text_width(title, 16) + right_margin);
 
   // The notes under the title, wrapped to the picture's width.
@@ -302,12 +332,20 @@ std::string bar_chart_svg(const std::string& title, const std::string& value_lab
       note_lines.push_back(note);
   }
 
-  Layout layout;
-  layout.plot_top = 36.0 + 15.0 * static_cast<double>(note_lines.size()) + longest_value + 10;
-  layout.axis_y = layout.plot_top + plot_height;
-  layout.method_label_y = layout.axis_y + 8;
-  layout.group_label_y = layout.method_label_y + longest_method + 22;
-  const double height = layout.group_label_y + 16;
+  // Every row has the same layout, shifted down by one row's height.
+  const double first_plot_top = 36.0 + 15.0 * static_cast<double>(note_lines.size()) + longest_value + 10;
+  auto layout_of_row = [&](std::size_t r) {
+    Layout layout;
+    layout.plot_top = first_plot_top;
+    layout.axis_y = layout.plot_top + plot_height;
+    layout.method_label_y = layout.axis_y + 8;
+    layout.group_label_y = layout.method_label_y + longest_method + 22;
+    const double row_height = layout.group_label_y + 16 - (first_plot_top - longest_value - 10);
+    for (double* y : {&layout.plot_top, &layout.axis_y, &layout.method_label_y, &layout.group_label_y})
+      *y += static_cast<double>(r) * row_height;
+    return layout;
+  };
+  const double height = layout_of_row(std::max<std::size_t>(rows.size(), 1) - 1).group_label_y + 16;
 
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
@@ -317,12 +355,16 @@ std::string bar_chart_svg(const std::string& title, const std::string& value_lab
   for (std::size_t i = 0; i < note_lines.size(); ++i)
     svg += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#555\">{}</text>\n", title_column,
                        42 + 15 * i, svg_escape(note_lines[i]));
-  svg += fmt::format("<text x=\"14\" y=\"{0:.1f}\" transform=\"rotate(-90 14 {0:.1f})\" text-anchor=\"middle\">{1}</text>\n",
-                     layout.plot_top + plot_height / 2, svg_escape(value_label));
+  for (std::size_t r = 0; r < std::max<std::size_t>(rows.size(), 1); ++r)
+    svg += fmt::format(
+        "<text x=\"14\" y=\"{0:.1f}\" transform=\"rotate(-90 14 {0:.1f})\" text-anchor=\"middle\">{1}</text>\n",
+        layout_of_row(r).plot_top + plot_height / 2, svg_escape(value_label));
   if (groups.empty())
-    svg += fmt::format("<text x=\"{}\" y=\"{}\">no data</text>\n", title_column + axis_room, layout.plot_top + 20);
-  double x = title_column;
-  for (const auto& panel : panels) x += draw_panel(svg, panel, x, layout, colours) + (own_axes ? 10.0 : 0.0);
+    svg += fmt::format("<text x=\"{}\" y=\"{}\">no data</text>\n", title_column + axis_room, first_plot_top + 20);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    double x = title_column;
+    for (const auto& panel : rows[r]) x += draw_panel(svg, panel.groups, panel.axis, x, layout_of_row(r), colours) + panel_gap;
+  }
   return svg + "</svg>\n";
 }
 

@@ -3,10 +3,10 @@
 // naming the file and leaves an existing --out untouched.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "cli/bar_chart.hpp"
 #include "learners/metrics.hpp"
@@ -56,8 +56,11 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
   }
   if (!open.empty()) return ::testing::AssertionFailure() << "<" << open.back() << "> never closed";
   // Text between tags holds no raw '&' other than entities.
-  static const std::regex bare_amp("&(?!amp;|lt;|gt;|quot;)");
-  if (std::regex_search(svg, bare_amp)) return ::testing::AssertionFailure() << "unescaped &";
+  for (auto at = svg.find('&'); at != std::string::npos; at = svg.find('&', at + 1)) {
+    bool entity = false;
+    for (const char* name : {"amp;", "lt;", "gt;", "quot;"}) entity |= svg.compare(at + 1, std::strlen(name), name) == 0;
+    if (!entity) return ::testing::AssertionFailure() << "unescaped & at " << at;
+  }
   return ::testing::AssertionSuccess();
 }
 
@@ -81,11 +84,22 @@ const std::string sample_table =
     bench_row("eil51", 2, "kmeans", "measured", "470.25", "0") +
     bench_row("kroA100", 3, "\"moe, \"\"n100\"\"\"", "measured", "22100", "80");  // a quoted, comma'd method
 
-// The fill of the bar for `method` in `group`, from its tooltip.
+// The fill of the bar for `method` in `group`: the <rect class="bar" ...> tag right before its tooltip.
 std::string fill_of(const std::string& svg, const std::string& group, const std::string& method) {
-  const std::regex bar("<rect class=\"bar\"[^>]*fill=\"(#[0-9a-f]{6})\"><title>" + group + ": " + method + ":");
-  std::smatch m;
-  return std::regex_search(svg, m, bar) ? m[1].str() : "";
+  const auto title = svg.find("><title>" + group + ": " + method + ":");
+  if (title == std::string::npos) return "";
+  const auto rect = svg.rfind("<rect class=\"bar\"", title);
+  if (rect == std::string::npos || svg.find('>', rect) != title) return "";
+  const auto fill = svg.find("fill=\"#", rect);
+  return fill < title ? svg.substr(fill + 6, 7) : "";
+}
+
+// Some <rect class="bar published" ...> tag holds `attributes`.
+bool published_bar_has(const std::string& svg, const std::string& attributes) {
+  for (auto at = svg.find("<rect class=\"bar published\""); at != std::string::npos;
+       at = svg.find("<rect class=\"bar published\"", at + 1))
+    if (svg.substr(at, svg.find('>', at) - at).find(attributes) != std::string::npos) return true;
+  return false;
 }
 }  // namespace
 
@@ -181,7 +195,7 @@ TEST(BarChart, LabelsEveryBarGroupAndReference) {
   EXPECT_NE(fill_of(svg, "kroA100 K=3", "kmeans"), "");
   EXPECT_NE(fill_of(svg, "kroA100 K=3", "kmeans"), fill_of(svg, "kroA100 K=3", "search"));
   // The published bar is outlined, and the key says so; whiskers only where sd > 0.
-  EXPECT_TRUE(std::regex_search(svg, std::regex("<rect class=\"bar published\"[^>]*fill=\"white\" stroke=\"#")));
+  EXPECT_TRUE(published_bar_has(svg, "fill=\"white\" stroke=\"#"));
   EXPECT_TRUE(contains(svg, "outlined bars"));
   std::size_t whiskers = 0;
   for (auto at = svg.find("class=\"whisker\""); at != std::string::npos; at = svg.find("class=\"whisker\"", at + 1))
@@ -209,6 +223,28 @@ TEST(BarChart, GroupsOfVeryDifferentScaleGetTheirOwnAxes) {
   EXPECT_TRUE(contains(svg, "its own y axis"));
   EXPECT_TRUE(contains(svg, "optimal 426"));
   EXPECT_FALSE(contains(cli::bar_chart_svg("t", "cost", {groups[1]}), "its own y axis"));
+}
+
+TEST(BarChart, ManyGroupsWrapIntoRowsOfReadableWidth) {
+  // The min-max suite's size: 20 groups of 12 bars, on one scale.
+  std::vector<BarGroup> groups;
+  for (int g = 0; g < 20; ++g) {
+    BarGroup group{"inst" + std::to_string(g) + " K=3", {}, 200.0 + g, "best"};
+    for (int b = 0; b < 12; ++b) group.bars.push_back({"method-" + std::to_string(b), 210.0 + g + b});
+    groups.push_back(group);
+  }
+  const std::string svg = cli::bar_chart_svg("minmax", "makespan", groups);
+  EXPECT_TRUE(well_formed_svg(svg));
+  const double width = std::stod(svg.substr(svg.find("width=\"") + 7));
+  EXPECT_LE(width, 1600 + 24 + 20);
+  std::size_t rows = 0;
+  for (auto at = svg.find(">makespan</text>"); at != std::string::npos; at = svg.find(">makespan</text>", at + 1)) ++rows;
+  EXPECT_GE(rows, 3u);  // one y axis title per row
+  for (int g = 0; g < 20; ++g) EXPECT_TRUE(contains(svg, ">inst" + std::to_string(g) + " K=3<")) << g;
+  EXPECT_FALSE(contains(svg, "its own y axis"));  // wrapping keeps one scale
+  // A single group stays on one, narrower row.
+  const std::string one_row = cli::bar_chart_svg("minmax", "makespan", {groups[0]});
+  EXPECT_LT(std::stod(one_row.substr(one_row.find("width=\"") + 7)), width);
 }
 
 TEST(BarChart, EscapesLabelsAndSurvivesNoData) {

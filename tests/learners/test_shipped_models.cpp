@@ -2,7 +2,7 @@
 // says, and allocates instances of its size without degenerating most of the time.
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <optional>
 
 #include "agents/checkpoint.hpp"
 #include "env/generators.hpp"
@@ -11,18 +11,34 @@
 
 namespace mrta {
 
+namespace {
+struct ModelName {
+  std::string agent;
+  int n = 0, k = 0;
+};
+
+// "<agent>-n<N>-k<K>", or nothing.
+std::optional<ModelName> parse_model_name(const std::string& stem) {
+  const auto k_at = stem.rfind("-k"), n_at = stem.rfind("-n", k_at);
+  if (k_at == std::string::npos || n_at == std::string::npos || n_at == 0) return std::nullopt;
+  const std::string n = stem.substr(n_at + 2, k_at - n_at - 2), k = stem.substr(k_at + 2);
+  auto digits = [](const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; };
+  if (!digits(n) || !digits(k)) return std::nullopt;
+  return ModelName{stem.substr(0, n_at), std::stoi(n), std::stoi(k)};
+}
+}  // namespace
+
 TEST(ShippedModels, EveryModelLoadsAndMatchesItsName) {
   const auto dir = default_models_dir();
-  const std::regex pattern("(\\w+)-n(\\d+)-k(\\d+)");
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".agent") continue;
-    std::smatch match;
     const std::string stem = entry.path().stem().string();
-    ASSERT_TRUE(std::regex_match(stem, match, pattern)) << stem << " is not named <agent>-n<N>-k<K>";
+    const auto name = parse_model_name(stem);
+    ASSERT_TRUE(name) << stem << " is not named <agent>-n<N>-k<K>";
     AgentAllocator allocator(load_agent(entry.path()));
-    EXPECT_EQ(allocator.agent().name(), match[1].str()) << stem;
-    const int n = std::stoi(match[2].str()), k = std::stoi(match[3].str());
+    EXPECT_EQ(allocator.agent().name(), name->agent) << stem;
+    const int n = name->n, k = name->k;
     EXPECT_EQ(allocator.agent().dims().robots, k) << stem;
     SolveDef def;
     def.problem.robots = k;
