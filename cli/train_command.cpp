@@ -1,6 +1,6 @@
 // `mrta train --agent NAME [--agent-option k=v ...] --waypoints N --robots K --steps S
 //   --batch 32 --lr --lambda --objective sum|max --min-per-robot --seed --out DIR [--resume]
-//   [--scenario FILE [--distance euclidean|grid] [--site-spacing M] [--grid-resolution M]]`
+//   [--scenario FILE [--distance euclidean|grid] [--site-spacing M] [--grid-resolution M] [--from-starts]]`
 #include <fmt/format.h>
 
 #include <iostream>
@@ -65,6 +65,9 @@ void add_train(CLI::App& app) {
       ->needs(scenario)
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_flag("--from-starts", d.from_starts,
+                "With --scenario: tours leave from and return to the robots' docks (one robot per dock)")
+      ->needs(scenario);
   cmd->add_option("--out", args->out, "Run folder: config.json, metrics.csv, curve.svg, checkpoints/")->required();
   cmd->add_flag("--resume", args->resume, "Continue the run in --out from its newest checkpoint");
   cmd->add_flag("--quiet", args->quiet, "No progress output");

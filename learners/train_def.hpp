@@ -21,7 +21,7 @@ struct TrainDef {
   int waypoints = 50;                    // N of the generated training instances
   int steps = 1000;                      // policy updates (one batch each)
   int batch = 32;                        // M, instances per update
-  ProblemDef problem;                    // K, objective, min_per_robot (free depots)
+  ProblemDef problem;                    // K, objective, min_per_robot (free depots; see from_starts)
   std::string planner = std::string(default_planner);
   int kappa = 4;                         // κ of the κ-NN graph behind Rc
   AdamDef adam;                          // lr 0.01, β 0.9/0.999, gradient-norm clip 1
@@ -39,6 +39,7 @@ struct TrainDef {
   std::string distance = "euclidean";    // with a scenario: euclidean, or grid (around its obstacles)
   double site_spacing = 0.5;             // m between the map's lattice sites
   double grid_resolution = 0.1;          // m, the occupancy grid's cell side (--distance grid)
+  bool from_starts = false;              // with a scenario: tours leave from and return to the robots' docks
 };
 
 }  // namespace mrta

@@ -39,7 +39,9 @@ void check(const TrainDef& def) {
   require(def.validation_size >= 1, "validation_size must be at least 1");
   require(def.adam.lr > 0 && std::isfinite(def.adam.lr), "--lr must be a positive number");
   require(def.reward.lambda >= 0 && def.reward.lambda <= 1, "--lambda must be in [0, 1]");
-  require(def.problem.depot == DepotKind::none, "training uses free depots (the paper's setting)");
+  require(def.problem.depot == DepotKind::none,
+          "training uses free depots (the paper's setting), or a map's docks with --from-starts");
+  require(!def.from_starts || !def.scenario.empty(), "--from-starts needs --scenario FILE (its robots' docks)");
   require(def.distance == "euclidean" || def.distance == "grid",
           "--distance must be euclidean or grid (got '" + def.distance + "')");
   require(def.distance == "euclidean" || !def.scenario.empty(), "--distance grid needs --scenario FILE (a map)");
@@ -53,8 +55,13 @@ std::shared_ptr<const SitePool> site_pool_of(const TrainDef& def, WorkerPool& wo
   sites.spacing = def.site_spacing;
   sites.grid.resolution = def.grid_resolution;
   sites.grid_distances = def.distance == "grid";
-  return std::make_shared<const SitePool>(
+  sites.with_starts = def.from_starts;
+  auto pool = std::make_shared<const SitePool>(
       rollout::map_site_pool(rollout::load_scenario(def.scenario), sites, def.scenario, &workers));
+  if (def.from_starts && pool->starts.rows() != def.problem.robots)
+    throw Error(fmt::format("{}: --from-starts needs one robot per dock: the map has {} docks, --robots is {}",
+                            def.scenario, pool->starts.rows(), def.problem.robots));
+  return pool;
 }
 
 EnvDef env_def(const TrainDef& def, int batch, std::shared_ptr<const SitePool> sites) {
@@ -63,6 +70,7 @@ EnvDef env_def(const TrainDef& def, int batch, std::shared_ptr<const SitePool> s
   env.batch = batch;
   env.waypoints = def.waypoints;
   env.problem = def.problem;
+  if (def.from_starts) env.problem.depot = DepotKind::starts;  // the pool's docks, one per robot
   env.planner = def.planner;
   env.kappa = def.kappa;
   env.threads = def.threads;
@@ -123,7 +131,8 @@ std::string train_def_json(const TrainDef& def) {
             {"scenario", def.scenario},
             {"distance", def.distance},
             {"site_spacing", def.site_spacing},
-            {"grid_resolution", def.grid_resolution}};
+            {"grid_resolution", def.grid_resolution},
+            {"from_starts", def.from_starts}};
   return j.dump(2) + "\n";
 }
 
@@ -159,6 +168,7 @@ TrainDef read_train_def(const fs::path& path) {
     def.distance = j.value("distance", def.distance);
     def.site_spacing = j.value("site_spacing", def.site_spacing);
     def.grid_resolution = j.value("grid_resolution", def.grid_resolution);
+    def.from_starts = j.value("from_starts", def.from_starts);
   } catch (const json::exception& e) {
     throw Error(path.string() + ": not an mrta training config: " + e.what());
   } catch (const Error& e) {

@@ -52,12 +52,12 @@ TEST(TrainCommand, OnTheWarehouseMapWithGridDistancesThenSolvesItsScenario) {
   const std::string warehouse = test::source_file("docs/scenarios/warehouse.json").string();
   const auto trained = run_cli("train --agent mlp --agent-option hidden=16 --waypoints 17 --batch 8 --validation-size 8 "
                                "--validate-every 5 --checkpoint-every 5 --quiet --steps 5 --scenario '" + warehouse +
-                               "' --distance grid --site-spacing 1 --out '" + dir.string() + "'");
+                               "' --distance grid --site-spacing 2 --out '" + dir.string() + "'");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   std::ifstream config(dir / "config.json");
   const auto c = nlohmann::json::parse(config);
   EXPECT_EQ(c["distance"], "grid");
-  EXPECT_EQ(c["site_spacing"], 1.0);
+  EXPECT_EQ(c["site_spacing"], 2.0);
   EXPECT_EQ(c["scenario"], warehouse);  // absolute, so the run resumes from anywhere
 
   const auto solved = run_cli("solve --scenario '" + warehouse + "' --distance grid --json --agent '" + dir.string() + "'");
@@ -69,6 +69,21 @@ TEST(TrainCommand, OnTheWarehouseMapWithGridDistancesThenSolvesItsScenario) {
 
   const auto resumed = run_cli("train --resume --steps 6 --quiet --out '" + dir.string() + "'");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+
+  // From the docks: trained with them, solved and rolled out with them.
+  const auto docked = dir.parent_path() / "docked";
+  const auto from_docks = run_cli("train --agent mlp --agent-option hidden=16 --waypoints 17 --batch 8 "
+                                  "--validation-size 8 --quiet --steps 3 --scenario '" + warehouse +
+                                  "' --distance grid --site-spacing 2 --from-starts --out '" + docked.string() + "'");
+  ASSERT_EQ(from_docks.exit_code, 0) << from_docks.err;
+  const auto plan_file = dir.parent_path() / "plan.json";
+  const auto docked_plan = run_cli("solve --scenario '" + warehouse + "' --from-starts --distance grid --json --agent '" +
+                                   docked.string() + "'");
+  ASSERT_EQ(docked_plan.exit_code, 0) << docked_plan.err;
+  std::ofstream(plan_file) << docked_plan.out;
+  const auto rolled = run_cli("rollout --scenario '" + warehouse + "' --plan '" + plan_file.string() + "' --json");
+  ASSERT_EQ(rolled.exit_code, 0) << rolled.err;
+  EXPECT_TRUE(nlohmann::json::parse(rolled.out)["all_visited"].get<bool>());
   std::filesystem::remove_all(dir.parent_path());
 }
 
@@ -82,7 +97,12 @@ TEST(TrainCommand, BadMapSettingsExitTwoNamingTheProblem) {
                                (dir / "b").string() + "'");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("--distance must be euclidean or grid"), std::string::npos) << unknown.err;
-  EXPECT_EQ(run_cli(small_run + "--steps 5 --site-spacing 1 --out '" + (dir / "c").string() + "'").exit_code, 2);
+  EXPECT_EQ(run_cli(small_run + "--steps 5 --site-spacing 2 --out '" + (dir / "c").string() + "'").exit_code, 2);
+  EXPECT_EQ(run_cli(small_run + "--steps 5 --from-starts --out '" + (dir / "e").string() + "'").exit_code, 2);
+  const auto wrong_k = run_cli("train --agent mlp --steps 5 --robots 2 --quiet --from-starts --scenario '" + warehouse +
+                               "' --site-spacing 2 --out '" + (dir / "f").string() + "'");
+  EXPECT_EQ(wrong_k.exit_code, 2);
+  EXPECT_NE(wrong_k.err.find("the map has 3 docks, --robots is 2"), std::string::npos) << wrong_k.err;
   const auto missing = run_cli(small_run + "--steps 5 --scenario '" + (dir / "nope.json").string() + "' --out '" +
                                (dir / "d").string() + "'");
   EXPECT_EQ(missing.exit_code, 2);

@@ -39,7 +39,7 @@ TrainDef map_def(const std::filesystem::path& scenario, const std::string& dista
   TrainDef def = small_def();
   def.scenario = scenario.string();
   def.distance = distance;
-  def.site_spacing = 0.5;
+  def.site_spacing = 1.0;
   def.waypoints = 16;
   def.problem.robots = 2;
   return def;
@@ -227,6 +227,28 @@ TEST(Trainer, OnAMapWithGridDistancesTheWallCountsAndResumeRetraces) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Trainer, FromTheMapsDocksToursIncludeTheLegsFromAndBackToThem) {
+  const auto dir = test::scratch_dir("trainer-docks");
+  const auto scenario = two_rooms(dir);
+  TrainDef docked = map_def(scenario, "grid");
+  docked.from_starts = true;
+  Trainer with_docks(docked), free(map_def(scenario, "grid"));
+  // Docks (1, 1) and (9, 1) are in the rooms' lower corners, away from most sites.
+  EXPECT_GT(with_docks.kmeans().mean_cost, free.kmeans().mean_cost + 0.05)
+      << "docks " << with_docks.kmeans().mean_cost << " free " << free.kmeans().mean_cost;
+  ASSERT_NE(with_docks.sites(), nullptr);
+  EXPECT_EQ(with_docks.sites()->starts.rows(), 2);
+  for (int i = 0; i < 3; ++i) with_docks.train_step();
+
+  docked.problem.robots = 3;
+  EXPECT_NE(test::error_of([&] { Trainer{docked}; }).find("one robot per dock: the map has 2 docks, --robots is 3"),
+            std::string::npos);
+  TrainDef uniform = small_def();
+  uniform.from_starts = true;
+  EXPECT_NE(test::error_of([&] { Trainer{uniform}; }).find("--from-starts needs --scenario FILE"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trainer, MapSettingsAreCheckedAndOldConfigsReadAsUniform) {
   const auto dir = test::scratch_dir("trainer-map-bad");
   TrainDef def = small_def();
@@ -243,11 +265,12 @@ TEST(Trainer, MapSettingsAreCheckedAndOldConfigsReadAsUniform) {
 
   // A config.json written before map training has none of the map keys.
   nlohmann::json old = nlohmann::json::parse(train_def_json(small_def()));
-  for (const char* key : {"scenario", "distance", "site_spacing", "grid_resolution"}) old.erase(key);
+  for (const char* key : {"scenario", "distance", "site_spacing", "grid_resolution", "from_starts"}) old.erase(key);
   std::ofstream(dir / "old.json") << old.dump();
   const TrainDef read = read_train_def(dir / "old.json");
   EXPECT_TRUE(read.scenario.empty());
   EXPECT_EQ(read.distance, "euclidean");
+  EXPECT_FALSE(read.from_starts);
   std::filesystem::remove_all(dir);
 }
 
@@ -259,6 +282,7 @@ TEST(TrainDefJson, RoundTrips) {
   def.distance = "grid";
   def.site_spacing = 0.75;
   def.grid_resolution = 0.05;
+  def.from_starts = true;
   const auto dir = test::scratch_dir("traindef");
   std::ofstream(dir / "config.json") << train_def_json(def);
   EXPECT_EQ(train_def_json(read_train_def(dir / "config.json")), train_def_json(def));
