@@ -12,7 +12,8 @@
 // permuting an instance's waypoints permutes its logits the same way.
 // Init from the seed, in this order: embed (Xavier), then per layer Q, K, V, O
 // (Xavier), W1 (He, it feeds a ReLU), W2 (Xavier), then the head (Xavier);
-// layer norms start at gain 1, bias 0.
+// layer norms start at gain 1, bias 0. Every pass runs in the fixed tasks of
+// row_tasks.hpp on the agent's workers (set_workers): the same bits on any pool.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -38,32 +39,56 @@ constexpr OptionSpec attention_options[] = {
 };
 
 // Layer norm over each row's d entries: y = (x − mean) / √(var + ε) ⊙ gain + bias.
+// Rows are independent, so both passes run in row chunks; the gain and bias
+// gradients sum over all rows per column block (row_tasks.hpp).
 class LayerNorm {
  public:
   explicit LayerNorm(int dim)
       : gain(RowMatrix::Ones(1, dim)), bias(RowMatrix::Zero(1, dim)),
         gain_grad(RowMatrix::Zero(1, dim)), bias_grad(RowMatrix::Zero(1, dim)) {}
 
-  void forward(const RowMatrix& x, RowMatrix& y) {
-    mean_ = x.array().rowwise().mean();
-    normed_ = x.array().colwise() - mean_;
-    inv_std_ = (normed_.array().square().rowwise().mean() + epsilon).rsqrt();
-    normed_.array().colwise() *= inv_std_.array();
-    y = (normed_.array().rowwise() * gain.row(0).array()).rowwise() + bias.row(0).array();
+  void forward(const RowMatrix& x, RowMatrix& y, WorkerPool* pool) {
+    mean_.resize(x.rows());
+    inv_std_.resize(x.rows());
+    normed_.resize(x.rows(), x.cols());
+    y.resize(x.rows(), x.cols());
+    run_tasks(pool, range_count(x.rows(), row_chunk), [&](int chunk) {
+      const IndexRange r = range_at(chunk, x.rows(), row_chunk);
+      auto mean = mean_.segment(r.begin, r.count), inv_std = inv_std_.segment(r.begin, r.count);
+      auto normed = normed_.middleRows(r.begin, r.count);
+      mean = x.middleRows(r.begin, r.count).array().rowwise().mean();
+      normed = x.middleRows(r.begin, r.count).array().colwise() - mean;
+      inv_std = (normed.array().square().rowwise().mean() + epsilon).rsqrt();
+      normed.array().colwise() *= inv_std;
+      y.middleRows(r.begin, r.count) = (normed.array().rowwise() * gain.row(0).array()).rowwise() + bias.row(0).array();
+    });
   }
 
   // Accumulates the gain and bias gradients for dy at the last forward and ADDS dL/dx to dx.
   // dx = (g − mean(g) − x̂·mean(g ⊙ x̂)) / √(var + ε), g = dy ⊙ gain.
-  void backward(const RowMatrix& dy, RowMatrix& dx) {
-    gain_grad += (dy.array() * normed_.array()).colwise().sum().matrix();
-    bias_grad += dy.colwise().sum();
-    g_ = dy.array().rowwise() * gain.row(0).array();
-    g_mean_ = g_.array().rowwise().mean();
-    gx_mean_ = (g_.array() * normed_.array()).rowwise().mean();
-    g_.array().colwise() -= g_mean_;
-    g_.array() -= normed_.array().colwise() * gx_mean_.array();
-    g_.array().colwise() *= inv_std_.array();
-    dx += g_;
+  void backward(const RowMatrix& dy, RowMatrix& dx, WorkerPool* pool) {
+    run_tasks(pool, range_count(dy.cols(), column_block), [&](int block) {
+      const IndexRange c = range_at(block, dy.cols(), column_block);
+      const auto d = dy.middleCols(c.begin, c.count);
+      gain_grad.middleCols(c.begin, c.count) += (d.array() * normed_.middleCols(c.begin, c.count).array()).colwise().sum().matrix();
+      bias_grad.middleCols(c.begin, c.count) += d.colwise().sum();
+    });
+    g_.resize(dy.rows(), dy.cols());
+    g_mean_.resize(dy.rows());
+    gx_mean_.resize(dy.rows());
+    run_tasks(pool, range_count(dy.rows(), row_chunk), [&](int chunk) {
+      const IndexRange r = range_at(chunk, dy.rows(), row_chunk);
+      const auto normed = normed_.middleRows(r.begin, r.count);
+      auto g = g_.middleRows(r.begin, r.count);
+      g = dy.middleRows(r.begin, r.count).array().rowwise() * gain.row(0).array();
+      auto g_mean = g_mean_.segment(r.begin, r.count), gx_mean = gx_mean_.segment(r.begin, r.count);
+      g_mean = g.array().rowwise().mean();
+      gx_mean = (g.array() * normed.array()).rowwise().mean();
+      g.array().colwise() -= g_mean;
+      g.array() -= normed.array().colwise() * gx_mean;
+      g.array().colwise() *= inv_std_.segment(r.begin, r.count);
+      dx.middleRows(r.begin, r.count) += g;
+    });
   }
 
   std::vector<ParamRef> parameters(const std::string& prefix) {
@@ -74,7 +99,7 @@ class LayerNorm {
   RowMatrix gain, bias, gain_grad, bias_grad;  // 1×d each
 
  private:
-  RowMatrix normed_, g_;                         // x̂ of the last forward; backward scratch
+  RowMatrix normed_, g_;            // x̂ of the last forward; backward scratch
   Eigen::ArrayXd mean_, inv_std_, g_mean_, gx_mean_;  // per row
 };
 
@@ -142,56 +167,58 @@ class AttentionAgent final : public Agent {
   }
 
   void forward_impl(const Batch& obs, Batch& logits) override {
-    embed_.forward(obs.data, stream_[0]);
+    WorkerPool* pool = workers();
+    embed_.forward_tasks(obs.data, stream_[0], pool);
     for (std::size_t l = 0; l < layers_.size(); ++l) {
       EncoderLayer& layer = layers_[l];
       const RowMatrix& h = stream_[l];
-      if (layer.norm0) layer.norm0->forward(h, layer.normed0);
-      layer.attention.forward(layer.norm0 ? layer.normed0 : h, obs.n, scratch_);
+      if (layer.norm0) layer.norm0->forward(h, layer.normed0, pool);
+      layer.attention.forward(layer.norm0 ? layer.normed0 : h, obs.n, scratch_, pool);
       layer.mid = h + scratch_;
-      if (layer.norm1) layer.norm1->forward(layer.mid, layer.normed1);
-      layer.ff0.forward(layer.norm1 ? layer.normed1 : layer.mid, layer.hidden);
+      if (layer.norm1) layer.norm1->forward(layer.mid, layer.normed1, pool);
+      layer.ff0.forward_tasks(layer.norm1 ? layer.normed1 : layer.mid, layer.hidden, pool);
       Relu::forward(layer.hidden, layer.hidden);
-      layer.ff1.forward(layer.hidden, scratch_);
+      layer.ff1.forward_tasks(layer.hidden, scratch_, pool);
       stream_[l + 1] = layer.mid + scratch_;
     }
-    if (final_norm_) final_norm_->forward(stream_.back(), final_normed_);
-    head_.forward(final_norm_ ? final_normed_ : stream_.back(), logits.data);
+    if (final_norm_) final_norm_->forward(stream_.back(), final_normed_, pool);
+    head_.forward_tasks(final_norm_ ? final_normed_ : stream_.back(), logits.data, pool);
   }
 
   // grad_ is dL/dh for the stream after layer l as the loop goes down; scratch_ the gradient at a sub-layer's input.
   void backward_impl(const Batch& obs, const Batch& dlogits) override {
-    head_.gradient(final_norm_ ? final_normed_ : stream_.back(), dlogits.data);
+    WorkerPool* pool = workers();
+    head_.gradient_tasks(final_norm_ ? final_normed_ : stream_.back(), dlogits.data, pool);
     if (final_norm_) {
-      head_.backward(dlogits.data, scratch_);
+      head_.backward_tasks(dlogits.data, scratch_, pool);
       grad_.setZero(scratch_.rows(), scratch_.cols());
-      final_norm_->backward(scratch_, grad_);
+      final_norm_->backward(scratch_, grad_, pool);
     } else {
-      head_.backward(dlogits.data, grad_);
+      head_.backward_tasks(dlogits.data, grad_, pool);
     }
     for (std::size_t l = layers_.size(); l-- > 0;) {
       EncoderLayer& layer = layers_[l];
       // h = h' + ff(n(h')): the residual passes grad_ through, the feed-forward adds its part.
-      layer.ff1.gradient(layer.hidden, grad_);
-      layer.ff1.backward(grad_, hidden_grad_);
+      layer.ff1.gradient_tasks(layer.hidden, grad_, pool);
+      layer.ff1.backward_tasks(grad_, hidden_grad_, pool);
       Relu::backward(layer.hidden, hidden_grad_, hidden_grad_);
-      layer.ff0.gradient(layer.norm1 ? layer.normed1 : layer.mid, hidden_grad_);
+      layer.ff0.gradient_tasks(layer.norm1 ? layer.normed1 : layer.mid, hidden_grad_, pool);
       if (layer.norm1) {
-        layer.ff0.backward(hidden_grad_, scratch_);
-        layer.norm1->backward(scratch_, grad_);
+        layer.ff0.backward_tasks(hidden_grad_, scratch_, pool);
+        layer.norm1->backward(scratch_, grad_, pool);
       } else {
-        grad_.noalias() += hidden_grad_ * layer.ff0.weight.transpose();
+        layer.ff0.backward_add_tasks(hidden_grad_, grad_, pool);
       }
       // h' = h + attention(n(h)): likewise.
       if (layer.norm0) {
         scratch_.setZero(grad_.rows(), grad_.cols());
-        layer.attention.backward(layer.normed0, grad_, scratch_);
-        layer.norm0->backward(scratch_, grad_);
+        layer.attention.backward(layer.normed0, grad_, scratch_, pool);
+        layer.norm0->backward(scratch_, grad_, pool);
       } else {
-        layer.attention.backward(stream_[l], grad_, grad_);
+        layer.attention.backward(stream_[l], grad_, grad_, pool);
       }
     }
-    embed_.gradient(obs.data, grad_);
+    embed_.gradient_tasks(obs.data, grad_, pool);
   }
 
   Linear embed_, head_;

@@ -43,6 +43,32 @@ void Linear::gradient_columns(const RowMatrix& x, const RowMatrix& dy, IndexRang
   bias_grad.middleCols(columns.begin, columns.count) += dy_block.colwise().sum();
 }
 
+void Linear::forward_tasks(const RowMatrix& x, RowMatrix& y, WorkerPool* pool) const {
+  y.resize(x.rows(), outputs());
+  run_tasks(pool, range_count(x.rows(), row_chunk),
+            [&](int chunk) { forward_rows(x, y, range_at(chunk, x.rows(), row_chunk)); });
+}
+
+void Linear::backward_tasks(const RowMatrix& dy, RowMatrix& dx, WorkerPool* pool) const {
+  dx.resize(dy.rows(), inputs());
+  run_tasks(pool, range_count(dy.rows(), row_chunk), [&](int chunk) {
+    const IndexRange r = range_at(chunk, dy.rows(), row_chunk);
+    dx.middleRows(r.begin, r.count).noalias() = dy.middleRows(r.begin, r.count) * weight.transpose();
+  });
+}
+
+void Linear::backward_add_tasks(const RowMatrix& dy, RowMatrix& dx, WorkerPool* pool) const {
+  run_tasks(pool, range_count(dy.rows(), row_chunk), [&](int chunk) {
+    const IndexRange r = range_at(chunk, dy.rows(), row_chunk);
+    dx.middleRows(r.begin, r.count).noalias() += dy.middleRows(r.begin, r.count) * weight.transpose();
+  });
+}
+
+void Linear::gradient_tasks(const RowMatrix& x, const RowMatrix& dy, WorkerPool* pool) {
+  run_tasks(pool, range_count(outputs(), column_block),
+            [&](int block) { gradient_columns(x, dy, range_at(block, outputs(), column_block)); });
+}
+
 std::vector<ParamRef> Linear::parameters(const std::string& prefix) {
   return {{prefix + ".weight", &weight, &weight_grad}, {prefix + ".bias", &bias, &bias_grad}};
 }

@@ -35,6 +35,14 @@ class Linear {
   // dW += xᵀ·dy, db += Σ_rows dy, for the input x the output gradient dy belongs to.
   void gradient(const RowMatrix& x, const RowMatrix& dy);
 
+  // The same passes cut into the fixed tasks of row_tasks.hpp (row chunks,
+  // column blocks), run on `pool` or in order without one: the bits depend on
+  // the shapes only, never on the pool (but may differ from the uncut forms).
+  void forward_tasks(const RowMatrix& x, RowMatrix& y, WorkerPool* pool) const;      // y = x·W + b, resized
+  void backward_tasks(const RowMatrix& dy, RowMatrix& dx, WorkerPool* pool) const;   // dx = dy·Wᵀ, resized
+  void backward_add_tasks(const RowMatrix& dy, RowMatrix& dx, WorkerPool* pool) const;  // dx += dy·Wᵀ
+  void gradient_tasks(const RowMatrix& x, const RowMatrix& dy, WorkerPool* pool);
+
   // y.rows(r) = x.rows(r)·W + b.
   void forward_rows(const RowMatrix& x, RowMatrix& y, IndexRange rows) const;
   // dW[:, c] += xᵀ·dy[:, c], db[c] += Σ_rows dy[:, c], for the output columns c.

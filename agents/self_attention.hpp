@@ -9,6 +9,8 @@
 // y is equivariant under permuting the rows within a group. No residual and no
 // normalisation here; the caller adds them. Q, K, V, O get Xavier init.
 // (bk has gradient 0: softmax is blind to the constant q·bk it adds to a row.)
+// Work is cut into fixed tasks (the projections by row_tasks.hpp, attention
+// one group per task), run on `pool` when given: the bits never depend on it.
 #pragma once
 
 #include <string>
@@ -31,11 +33,11 @@ class SelfAttention {
 
   // y = attention(x) for groups of `group` rows (x.rows() a multiple of it; group 0 only with no rows).
   // Keeps Q, K, V, P and A for backward; buffers are reused, so a warmed-up call of the same shape allocates nothing.
-  void forward(const RowMatrix& x, int group, RowMatrix& y);
+  void forward(const RowMatrix& x, int group, RowMatrix& y, WorkerPool* pool = nullptr);
   // For dy, the loss gradient w.r.t. the last forward's y, at its input x (the caller keeps x):
   // accumulates every parameter gradient and ADDS dL/dx to dx (sized like x), so a residual
   // connection is dx = dy followed by this call. dx may be dy: dy is read in full before dx changes.
-  void backward(const RowMatrix& x, const RowMatrix& dy, RowMatrix& dx);
+  void backward(const RowMatrix& x, const RowMatrix& dy, RowMatrix& dx, WorkerPool* pool = nullptr);
 
   // The last forward's attention probabilities: (M·heads·N)×N, block (m·heads+h) is P_mh.
   const RowMatrix& weights() const { return p_; }
@@ -49,7 +51,7 @@ class SelfAttention {
   int group_ = 0;
   RowMatrix q_, k_, v_, p_, a_;   // forward activations
   RowMatrix da_, dq_, dk_, dv_;   // gradients w.r.t. A, Q, K, V
-  RowMatrix dp_;                  // N×N: dL/dP_mh, then dL/dS_mh, one (m, h) at a time
+  RowMatrix dp_;                  // (M·N)×N: per group m, dL/dP_mh then dL/dS_mh, one head at a time
 };
 
 }  // namespace mrta
