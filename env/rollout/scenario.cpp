@@ -164,6 +164,10 @@ Scenario parse_scenario(const json& document, const std::string& source) {
     r.only({"x", "y", "yaw_deg"});
     Pose p{r.number("x"), r.number("y"), r.number_or("yaw_deg", 0.0) * degrees};
     check_free(s, r, p.x, p.y);
+    // A robot cannot start with its body inside a wall or an obstacle.
+    if (const double clear = s.clearance(p.x, p.y); clear < s.robot.radius)
+      r.fail(fmt::format("the footprint at ({}, {}) (radius {} m) overlaps a wall or an obstacle: only {:.3f} m clear",
+                         p.x, p.y, s.robot.radius, clear));
     for (std::size_t j = 0; j < s.starts.size(); ++j)
       if (std::hypot(p.x - s.starts[j].x, p.y - s.starts[j].y) < 2 * s.robot.radius)
         r.fail(fmt::format("starts closer than two footprint radii to robots[{}]", j));

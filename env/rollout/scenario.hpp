@@ -68,8 +68,9 @@ struct Scenario {
 
 // Parses and validates; every problem is an mrta::Error "<source>: <problem>":
 // missing or mistyped fields, unknown keys or obstacle types, non-finite numbers,
-// non-positive sizes or limits, and robots or waypoints outside the workspace
-// or inside an obstacle.
+// non-positive sizes or limits, robots or waypoints outside the workspace or
+// inside an obstacle, a robot's footprint overlapping a wall or an obstacle,
+// and robots starting closer than two footprint radii.
 Scenario parse_scenario(const nlohmann::json& document, const std::string& source);
 Scenario load_scenario(const std::filesystem::path& path);
 

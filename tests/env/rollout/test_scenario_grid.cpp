@@ -85,6 +85,9 @@ TEST(Scenario, BadFilesNameTheFileAndTheProblem) {
   EXPECT_NE(error(R"({"workspace": {"width": 10, "height": 6}, "robots": [{"x": 1, "y": 1}, {"x": 1.2, "y": 1}], "waypoints": [{"x": 5, "y": 5}]})")
                 .find("robots[1]: starts closer than two footprint radii to robots[0]"),
             std::string::npos);
+  EXPECT_NE(error(R"({"workspace": {"width": 10, "height": 6}, "robots": [{"x": 1, "y": 0.15}], "waypoints": [{"x": 5, "y": 5}]})")
+                .find("robots[0]: the footprint at (1, 0.15) (radius 0.2 m) overlaps a wall or an obstacle: only 0.150 m clear"),
+            std::string::npos);
   EXPECT_NE(error("{" + base + R"(, "waypoints": [{"x": 5, "y": 5, "heding_deg": 3}]})").find("unknown field \"heding_deg\""),
             std::string::npos);
 }
