@@ -10,6 +10,13 @@ namespace mrta {
 
 namespace {
 using test::run_cli;
+// Waypoints a `mrta solve --json` plan shares out, over all its routes.
+int routed(const nlohmann::json& plan) {
+  int listed = 0;
+  for (const auto& route : plan["routes"]) listed += static_cast<int>(route.size());
+  return listed;
+}
+
 const std::string small_run = "train --agent mlp --agent-option hidden=16 --waypoints 15 --robots 3 --batch 8 "
                               "--validation-size 8 --validate-every 5 --checkpoint-every 5 --quiet ";
 }  // namespace
@@ -38,9 +45,7 @@ TEST(TrainCommand, WritesARunFolderAndResumes) {
   const auto solved = run_cli("solve --random 15 --seed 2 --robots 3 --json --agent '" + dir.string() + "'");
   ASSERT_EQ(solved.exit_code, 0) << solved.err;
   const auto j = nlohmann::json::parse(solved.out);
-  int listed = 0;
-  for (const auto& route : j["routes"]) listed += static_cast<int>(route.size());
-  EXPECT_EQ(listed, 15);
+  EXPECT_EQ(routed(j), 15);
   const auto sampled = run_cli("solve --random 15 --seed 2 --robots 3 --json --samples 8 --agent '" + dir.string() + "'");
   ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
   EXPECT_LE(nlohmann::json::parse(sampled.out)["cost"].get<double>(), j["cost"].get<double>() * 1.5);
@@ -62,10 +67,7 @@ TEST(TrainCommand, OnTheWarehouseMapWithGridDistancesThenSolvesItsScenario) {
 
   const auto solved = run_cli("solve --scenario '" + warehouse + "' --distance grid --json --agent '" + dir.string() + "'");
   ASSERT_EQ(solved.exit_code, 0) << solved.err;
-  const auto plan = nlohmann::json::parse(solved.out);
-  int listed = 0;
-  for (const auto& route : plan["routes"]) listed += static_cast<int>(route.size());
-  EXPECT_EQ(listed, 17);
+  EXPECT_EQ(routed(nlohmann::json::parse(solved.out)), 17);
 
   const auto resumed = run_cli("train --resume --steps 6 --quiet --out '" + dir.string() + "'");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;

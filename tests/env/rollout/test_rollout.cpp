@@ -21,10 +21,6 @@ Scenario scenario_of(const std::string& text) { return parse_scenario(nlohmann::
 RolloutPlan plan_of(const std::string& text, const Scenario& s) {
   return parse_plan(nlohmann::json::parse(text), "plan.json", s);
 }
-std::filesystem::path shipped_warehouse() {
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() / "docs" /
-         "scenarios" / "warehouse.json";
-}
 std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), {}};
@@ -252,7 +248,7 @@ TEST(Rollout, BadPlansAreErrorsNamingThePlan) {
 
 TEST(RolloutCommand, WarehousePlanFromSolveCompletesWithoutTouchingARack) {
   const auto dir = test::scratch_dir("rollout-warehouse");
-  const auto solved = run_cli("solve --scenario '" + shipped_warehouse().string() +
+  const auto solved = run_cli("solve --scenario '" + test::source_file("docs/scenarios/warehouse.json").string() +
                               "' --from-starts --distance grid --objective max --json");
   ASSERT_EQ(solved.exit_code, 0) << solved.err;
   const auto plan_json = nlohmann::json::parse(solved.out);
@@ -261,7 +257,7 @@ TEST(RolloutCommand, WarehousePlanFromSolveCompletesWithoutTouchingARack) {
   EXPECT_EQ(plan_json["robots"], 3);
   std::ofstream(dir / "plan.json") << solved.out;
 
-  const auto r = run_cli("rollout --scenario '" + shipped_warehouse().string() + "' --plan '" + (dir / "plan.json").string() +
+  const auto r = run_cli("rollout --scenario '" + test::source_file("docs/scenarios/warehouse.json").string() + "' --plan '" + (dir / "plan.json").string() +
                          "' --json --plot '" + (dir / "map.svg").string() + "' --trace '" + (dir / "trace.csv").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -24,11 +24,6 @@ const char* walled_room = R"({"workspace": {"width": 10, "height": 6},
 
 Scenario scenario_of(const char* text) { return parse_scenario(nlohmann::json::parse(text), "test.json"); }
 
-// docs/scenarios/warehouse.json of this source tree.
-std::filesystem::path shipped_warehouse() {
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() / "docs" /
-         "scenarios" / "warehouse.json";
-}
 }  // namespace
 
 TEST(Scenario, ParsesDefaultsAndAngles) {
@@ -152,7 +147,7 @@ TEST(GridDistances, EqualEuclideanOnAnEmptyMapAndNeverBelowIt) {
     for (int j = 0; j < 3; ++j)
       EXPECT_NEAR(d(i, j), std::hypot(pts[i][0] - pts[j][0], pts[i][1] - pts[j][1]), 0.1) << i << "-" << j;
 
-  const Scenario warehouse = load_scenario(shipped_warehouse());
+  const Scenario warehouse = load_scenario(test::source_file("docs/scenarios/warehouse.json"));
   const OccupancyGrid wgrid(warehouse, {0.1, 0.02});
   const DistanceMatrix w = grid_distances(warehouse, wgrid, true, "warehouse");
   ASSERT_EQ(w.size(), 17 + 3);
@@ -182,9 +177,9 @@ TEST(GridDistances, DistanceMatrixFromEntriesChecksItsInput) {
 }
 
 TEST(Scenario, ShippedWarehouseIsOurOwnLayout) {
-  const auto document = nlohmann::json::parse(std::ifstream(shipped_warehouse()));
+  const auto document = nlohmann::json::parse(std::ifstream(test::source_file("docs/scenarios/warehouse.json")));
   EXPECT_NE(document["note"].get<std::string>().find("Our own layout"), std::string::npos);
-  const Scenario s = load_scenario(shipped_warehouse());
+  const Scenario s = load_scenario(test::source_file("docs/scenarios/warehouse.json"));
   EXPECT_EQ(s.waypoints.size(), 17u);
   EXPECT_EQ(s.starts.size(), 3u);
   int racks = 0;
