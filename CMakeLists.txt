@@ -40,7 +40,7 @@ endif()
 
 # One library with every module; each folder owns its sources (see docs/architecture.md).
 # Globs keep "add a file" a one-step change; CONFIGURE_DEPENDS re-globs on every build.
-set(MRTA_MODULES env env/rollout solvers agents learners)
+set(MRTA_MODULES env env/rollout plots solvers agents learners)
 set(MRTA_SOURCES)
 foreach(module IN LISTS MRTA_MODULES)
   file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${module}/*.cpp)

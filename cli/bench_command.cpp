@@ -3,7 +3,7 @@
 //   [--search-runs N] [--threads T] [--out DIR] [--quiet]`
 // Prints the suite's Markdown table and writes DIR/<suite>.csv, DIR/<suite>.md
 // (headed by the command, the date, the machine and the build) and
-// DIR/<suite>.svg, the table as a bar chart (`mrta plot bench`).
+// DIR/<suite>.svg, the table as a bar chart of % above search (`mrta plot bench`).
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "benchmarks/suite/suites.hpp"
-#include "cli/bar_chart.hpp"
+#include "cli/bench_table.hpp"
 #include "cli/commands.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
@@ -122,9 +122,9 @@ void add_bench(CLI::App& app) {
     const auto csv = out / (args->suite + ".csv");
     write_file_atomically(csv, bench::bench_csv(rows));
     write_file_atomically(out / (args->suite + ".md"), provenance(*args) + table);
-    write_file_atomically(out / (args->suite + ".svg"),
-                          bar_chart_svg("mrta bench " + args->suite + ": mean cost per method", "mean cost",
-                                        read_bench_groups(csv)));
+    plots::BarChart chart = bench_chart(csv, BenchView::gap);
+    chart.title = bench_chart_title("mrta bench " + args->suite, chart);
+    write_file_atomically(out / (args->suite + ".svg"), plots::bar_chart_svg(chart));
     std::cout << table;
   });
 }

@@ -1,8 +1,11 @@
 // mrta: multi-robot task allocation. `mrta --help` lists the subcommands.
+// Every error is one line on stderr, "mrta: error: <what>", and exit code 2
+// (bad input or a mistyped command line); 1 only for a bug ("internal error").
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/parse_errors.hpp"
 #include "env/error.hpp"
 
 int main(int argc, char** argv) {
@@ -20,9 +23,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version are "errors" with exit code 0; every real parse error is bad input: 2.
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    // --help and --version are "errors" with exit code 0.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "mrta: error: " << mrta::cli::parse_error_message(app, e) << "\n";
+    return 2;
   } catch (const mrta::Error& e) {
     std::cerr << "mrta: error: " << e.what() << "\n";
     return 2;

@@ -1,23 +1,28 @@
 // `mrta plot curve --metrics RUN[/metrics.csv] --out FILE.svg [--title T]`
-// `mrta plot bench --table FILE.csv --out FILE.svg [--title T]`
-// `mrta plot routes --plan PLAN.json --out FILE.svg [--instance FILE] [--title T]`
+// `mrta plot bench --table FILE.csv --out FILE.svg [--view gap|cost] [--title T]`
+// `mrta plot routes --plan PLAN.json --out FILE.svg [--instance FILE | --scenario FILE]
+//   [--grid-resolution M] [--title T]`
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
-#include "cli/bar_chart.hpp"
+#include "cli/bench_table.hpp"
 #include "cli/commands.hpp"
-#include "cli/route_map.hpp"
+#include "cli/route_picture.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 #include "env/json_file.hpp"
 #include "env/loaders.hpp"
-#include "env/svg_text.hpp"
+#include "env/rollout/rollout_def.hpp"
+#include "env/rollout/scenario.hpp"
 #include "env/text_parse.hpp"
 #include "learners/metrics.hpp"
 #include "learners/trainer.hpp"
-#include "learners/training_curve.hpp"
+#include "plots/bar_chart.hpp"
+#include "plots/training_curve.hpp"
 
 namespace mrta::cli {
 
@@ -28,6 +33,9 @@ using nlohmann::json;
 struct PlotArgs {
   std::string input;     // --metrics, --table or --plan
   std::string instance;  // plot routes --instance
+  std::string scenario;  // plot routes --scenario
+  std::optional<double> grid_resolution;  // plot routes --grid-resolution
+  std::string view = "gap";               // plot bench --view
   std::string out;
   std::string title;
 };
@@ -50,21 +58,19 @@ void plot_curve(const PlotArgs& args) {
       title = "training curve: " + fs::absolute(run).lexically_normal().filename().string();
     }
   }
-  // training_curve_svg writes its title as is.
-  write_file_atomically(args.out, training_curve_svg(rows, title));
+  write_file_atomically(args.out, plots::training_curve_svg(training_curve(rows, title)));
   std::cout << fmt::format("{}: {} steps from {}\n", args.out, rows.size(), metrics.string());
 }
 
 // ---------------------------------------------------------------- bench
 
 void plot_bench(const PlotArgs& args) {
-  const std::vector<BarGroup> groups = read_bench_groups(args.input);
+  plots::BarChart chart = bench_chart(args.input, args.view == "gap" ? BenchView::gap : BenchView::cost);
+  chart.title = args.title.empty() ? bench_chart_title(fs::path(args.input).stem().string(), chart) : args.title;
   std::size_t bars = 0;
-  for (const auto& group : groups) bars += group.bars.size();
-  const std::string title =
-      args.title.empty() ? fs::path(args.input).stem().string() + ": mean cost per method" : args.title;
-  write_file_atomically(args.out, bar_chart_svg(title, "mean cost (tour length, instance units)", groups));
-  std::cout << fmt::format("{}: {} groups, {} bars from {}\n", args.out, groups.size(), bars, args.input);
+  for (const auto& group : chart.groups) bars += group.bars.size();
+  write_file_atomically(args.out, plots::bar_chart_svg(chart));
+  std::cout << fmt::format("{}: {} groups, {} bars from {}\n", args.out, chart.groups.size(), bars, args.input);
 }
 
 // ---------------------------------------------------------------- routes
@@ -213,7 +219,33 @@ void plot_routes(const PlotArgs& args) {
     title = fmt::format("{}: {}K={}, {} {:.2f}", name, method, problem.robots, to_string(problem.objective),
                         result.cost);
   }
-  write_file_atomically(args.out, route_map_svg(instance, problem, result, title));
+  // A plan of a rollout scenario is drawn on its map; with grid distances, along the grid paths.
+  std::optional<rollout::Scenario> scenario;
+  std::string scenario_file = args.scenario;
+  if (scenario_file.empty() && document.contains("scenario") && document["scenario"].is_string()) {
+    scenario_file = document["scenario"].get<std::string>();
+    if (!fs::exists(scenario_file))
+      plan.fail("its \"scenario\" " + scenario_file + " is not there from here (pass --scenario FILE)");
+  }
+  ScenarioMap map;
+  if (!scenario_file.empty()) {
+    scenario = rollout::load_scenario(scenario_file);
+    bool same = static_cast<int>(scenario->waypoints.size()) == n;
+    for (int i = 0; same && i < n; ++i)
+      same = std::hypot(instance.waypoints(i, 0) - scenario->waypoints[static_cast<std::size_t>(i)].x,
+                        instance.waypoints(i, 1) - scenario->waypoints[static_cast<std::size_t>(i)].y) <= 1e-6;
+    if (!same) plan.fail("its waypoints are not those of scenario " + scenario_file + ": a plan of another map?");
+    map.scenario = &*scenario;
+    if (document.contains("distance") && document["distance"] == "grid") {
+      map.grid_resolution = rollout::RolloutDef{}.grid.resolution;
+      if (document.contains("grid_resolution") && document["grid_resolution"].is_number())
+        map.grid_resolution = document["grid_resolution"].get<double>();
+      if (args.grid_resolution) map.grid_resolution = args.grid_resolution;
+      if (!(*map.grid_resolution > 0) || !std::isfinite(*map.grid_resolution))
+        plan.fail("\"grid_resolution\" must be a positive number of metres");
+    }
+  }
+  write_file_atomically(args.out, route_picture(instance, problem, result, title, map));
   std::cout << fmt::format("{}: {} routes over {} waypoints from {}\n", args.out, result.routes.size(), n, source);
 }
 }  // namespace
@@ -231,9 +263,13 @@ void add_plot(CLI::App& app) {
 
   auto bench_args = std::make_shared<PlotArgs>();
   auto* bench = plot->add_subcommand(
-      "bench", "Grouped bar chart of a `mrta bench` table: mean cost per method for each instance and K");
+      "bench", "Grouped bar chart of a `mrta bench` table: each method's cost (as % above search) per instance and K");
   bench->add_option("--table", bench_args->input, "The bench table (CSV)")->required();
   bench->add_option("--out", bench_args->out, "SVG file to write")->required();
+  bench->add_option("--view", bench_args->view,
+                    "gap: % above the search reference in each group; cost: the mean cost itself")
+      ->check(CLI::IsMember({"gap", "cost"}))
+      ->capture_default_str();
   bench->add_option("--title", bench_args->title, "Title (default: the table's file name)");
   bench->callback([bench_args] { plot_bench(*bench_args); });
 
@@ -243,6 +279,12 @@ void add_plot(CLI::App& app) {
   routes->add_option("--out", routes_args->out, "SVG file to write")->required();
   routes->add_option("--instance", routes_args->instance,
                      "Take the waypoints from this instance file instead of the plan's \"coordinates\"");
+  auto* scenario = routes->add_option("--scenario", routes_args->scenario,
+                                      "Draw on this rollout scenario's map (default: the plan's \"scenario\", if any)");
+  scenario->excludes(routes->get_option("--instance"));
+  routes->add_option("--grid-resolution", routes_args->grid_resolution,
+                     "Grid cell side for the driven paths of a --distance grid plan, m (default: the plan's)")
+      ->check(CLI::PositiveNumber);
   routes->add_option("--title", routes_args->title, "Title (default: instance, method, K and cost)");
   routes->callback([routes_args] { plot_routes(*routes_args); });
 }

@@ -9,6 +9,7 @@
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 #include "env/rollout/rollout.hpp"
+#include "plots/rollout_map.hpp"
 
 namespace mrta::cli {
 
@@ -89,7 +90,7 @@ void add_rollout(CLI::App& app) {
     def.time_limit = args->time_limit;
     def.grid.resolution = args->resolution;
     const rollout::Report report = rollout::run_rollout(scenario, plan, def);
-    if (!args->plot.empty()) write_file_atomically(args->plot, rollout::rollout_svg(scenario, report));
+    if (!args->plot.empty()) write_file_atomically(args->plot, plots::rollout_svg(scenario, report));
     if (!args->trace.empty()) write_file_atomically(args->trace, rollout::trace_csv(report));
     if (args->json)
       std::cout << rollout::to_json(report).dump() << "\n";

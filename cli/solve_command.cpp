@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
-#include "cli/route_map.hpp"
+#include "cli/route_picture.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 #include "env/generators.hpp"
@@ -115,7 +115,10 @@ nlohmann::json to_json(const Instance& instance, const SolveDef& def, const Solv
           {"route_lengths", s.plan.route_lengths},
           {"route_sizes", sizes},
           {"degenerate", s.plan.degenerate},
-          {"seconds", s.seconds}};
+          {"seconds", s.seconds},
+          // `mrta plot routes` draws a scenario's plan on its map (and grid paths) from these.
+          {"scenario", args.scenario_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.scenario_file)},
+          {"grid_resolution", args.distance == "grid" ? nlohmann::json(args.grid_resolution) : nlohmann::json(nullptr)}};
 }
 
 void print_summary(const Instance& instance, const SolveDef& def, const Solution& s) {
@@ -239,7 +242,9 @@ void add_solve(CLI::App& app) {
       const std::string title = fmt::format("{}: {}{} + {}, K={}, {} {:.2f}", instance.name, def.allocator,
                                             def.refine ? " + refine" : "", solution.planner,
                                             def.problem.robots, to_string(def.problem.objective), solution.plan.cost);
-      write_file_atomically(args->plot, route_map_svg(instance, def.problem, solution.plan, title));
+      ScenarioMap map{scenario ? &*scenario : nullptr, std::nullopt};
+      if (grid) map.grid_resolution = args->grid_resolution;
+      write_file_atomically(args->plot, route_picture(instance, def.problem, solution.plan, title, map));
     }
     if (args->json)
       std::cout << to_json(instance, def, *args, solution).dump() << "\n";

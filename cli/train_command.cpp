@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <optional>
 
 #include "agents/options.hpp"
 #include "cli/commands.hpp"
@@ -87,7 +88,14 @@ void add_train(CLI::App& app) {
       for (const auto& option : args->agent_options)
         for (const auto& [key, value] : parse_agent_options(option)) def.agent_options[key] = value;
     }
-    Trainer trainer(def);
+    // A map's grid distances take seconds to minutes before the first step: say how far they are.
+    std::optional<Progress> distances;
+    int sites = 0;
+    Trainer trainer(def, [&](int done, int total) {
+      if (!distances) distances.emplace("map distances", sites = total, stderr, args->quiet);
+      distances->update(done, "");
+    });
+    if (distances) distances->finish(fmt::format("for {} sites", sites));
     if (const SitePool* sites = trainer.sites(); sites && !args->quiet)
       std::cerr << fmt::format("map {}: {} sites, {} distances\n", sites->name, sites->size(), def.distance);
     Progress progress("train " + def.agent, def.steps, stderr, args->quiet);

@@ -72,4 +72,15 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& path) {
   return rows;
 }
 
+plots::TrainingCurve training_curve(const std::vector<MetricsRow>& rows, const std::string& title) {
+  plots::TrainingCurve curve;
+  curve.title = title;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const MetricsRow& r = rows[i];
+    curve.points.push_back({static_cast<double>(r.step), r.mean_cost, r.validation_cost, r.kmeans_cost});
+    if (r.validation_cost && (!curve.best || *r.validation_cost < *rows[*curve.best].validation_cost)) curve.best = i;
+  }
+  return curve;
+}
+
 }  // namespace mrta

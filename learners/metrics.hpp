@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "plots/training_curve.hpp"
+
 namespace mrta {
 
 struct MetricsRow {
@@ -28,5 +30,10 @@ struct MetricsRow {
 std::string metrics_csv(const std::vector<MetricsRow>& rows);
 // Reads a metrics.csv written by metrics_csv; malformed: mrta::Error naming the file and line.
 std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& path);
+
+// The rows as the picture of curve.svg (plots/training_curve.hpp), with the
+// best checkpoint marked: the first step with the lowest validation cost, the
+// weights checkpoints/best.agent holds.
+plots::TrainingCurve training_curve(const std::vector<MetricsRow>& rows, const std::string& title);
 
 }  // namespace mrta

@@ -13,7 +13,6 @@
 #include "env/rng.hpp"
 #include "env/rollout/map_sites.hpp"
 #include "learners/reward.hpp"
-#include "learners/training_curve.hpp"
 #include "solvers/allocator.hpp"
 
 namespace mrta {
@@ -49,13 +48,15 @@ void check(const TrainDef& def) {
 }
 
 // The map's sites and their distances, once for both environments; none without a scenario.
-std::shared_ptr<const SitePool> site_pool_of(const TrainDef& def, WorkerPool& workers) {
+std::shared_ptr<const SitePool> site_pool_of(const TrainDef& def, WorkerPool& workers,
+                                             const rollout::DistanceProgress& progress) {
   if (def.scenario.empty()) return nullptr;
   rollout::MapSitesDef sites;
   sites.spacing = def.site_spacing;
   sites.grid.resolution = def.grid_resolution;
   sites.grid_distances = def.distance == "grid";
   sites.with_starts = def.from_starts;
+  sites.progress = progress;
   auto pool = std::make_shared<const SitePool>(
       rollout::map_site_pool(rollout::load_scenario(def.scenario), sites, def.scenario, &workers));
   if (def.from_starts && pool->starts.rows() != def.problem.robots)
@@ -187,11 +188,11 @@ fs::path latest_agent_checkpoint(const fs::path& dir) {
 
 // ---------------------------------------------------------------- training
 
-Trainer::Trainer(TrainDef def)
+Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress)
     : def_((check(def), std::move(def))),
       agent_workers_(def_.threads),
       agent_(make_agent(def_.agent, {2, def_.problem.robots}, def_.agent_options, derive_seed(def_.seed, 0))),
-      sites_(site_pool_of(def_, agent_workers_)),
+      sites_(site_pool_of(def_, agent_workers_, map_progress)),
       env_(env_def(def_, def_.batch, sites_)),
       validation_env_(env_def(def_, def_.validation_size, sites_)),
       adam_(std::make_unique<Adam>(agent_->parameters(), def_.adam)) {
@@ -299,7 +300,7 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
                                         to_string(def_.problem.objective));
   auto write_logs = [&] {
     write_file_atomically(dir / "metrics.csv", metrics_csv(metrics_));
-    write_file_atomically(dir / "curve.svg", training_curve_svg(metrics_, title));
+    write_file_atomically(dir / "curve.svg", plots::training_curve_svg(training_curve(metrics_, title)));
   };
   while (step_ < def_.steps) {
     MetricsRow row = train_step();
@@ -357,8 +358,9 @@ void Trainer::save_checkpoint(const fs::path& dir) {
 
   write_file_atomically(dir / "metrics.csv", metrics_csv(metrics_));
   write_file_atomically(dir / "curve.svg",
-                        training_curve_svg(metrics_, fmt::format("{} N={} K={} ({})", def_.agent, def_.waypoints,
-                                                                 def_.problem.robots, to_string(def_.problem.objective))));
+                        plots::training_curve_svg(training_curve(
+                            metrics_, fmt::format("{} N={} K={} ({})", def_.agent, def_.waypoints, def_.problem.robots,
+                                                  to_string(def_.problem.objective)))));
   // latest.json moves only once both files are whole: a crash before this line keeps the previous checkpoint.
   write_file_atomically(folder / "latest.json",
                         json{{"step", step_}, {"agent", name + ".agent"}, {"state", name + ".state"}}.dump() + "\n");

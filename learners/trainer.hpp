@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "agents/agent.hpp"
+#include "env/rollout/grid.hpp"
 #include "env/task_allocation_env.hpp"
 #include "learners/adam.hpp"
 #include "learners/categorical_policy.hpp"
@@ -34,7 +35,8 @@ class Trainer {
  public:
   // Builds the agent (weights from derive_seed(seed, 0)), the training and
   // validation environments and the optimiser. Bad configuration: mrta::Error.
-  explicit Trainer(TrainDef def);
+  // Training on a map, `map_progress` hears how far its grid distances are.
+  explicit Trainer(TrainDef def, const rollout::DistanceProgress& map_progress = {});
 
   // One policy update; returns its metrics row (validation left empty).
   MetricsRow train_step();

@@ -16,15 +16,24 @@
 namespace mrta {
 
 namespace {
-using Factory = std::function<std::unique_ptr<Allocator>()>;
+struct Factory {
+  std::string_view summary;  // one line for `mrta allocators`
+  std::function<std::unique_ptr<Allocator>()> make;
+};
 const std::map<std::string, Factory, std::less<>>& registry() {
   static const std::map<std::string, Factory, std::less<>> factories = {
-      {"exact-mtsp", [] { return std::make_unique<ExactMtspAllocator>(); }},
-      {"kmeans", [] { return std::make_unique<KMeansAllocator>(); }},
-      {"mincut", [] { return std::make_unique<MinCutAllocator>(); }},
-      {"random", [] { return std::make_unique<RandomAllocator>(); }},
-      {"spectral", [] { return std::make_unique<SpectralAllocator>(); }},
-      {"search", [] { return std::make_unique<SearchAllocator>(); }},
+      {"exact-mtsp", {"the exact optimum by dynamic programming, at most 16 waypoints",
+                      [] { return std::make_unique<ExactMtspAllocator>(); }}},
+      {"kmeans", {"Lloyd's k-means with k-means++ seeding on the unit-square coordinates",
+                  [] { return std::make_unique<KMeansAllocator>(); }}},
+      {"mincut", {"the relaxed MinCut loss Rc minimised directly by L-BFGS",
+                  [] { return std::make_unique<MinCutAllocator>(); }}},
+      {"random", {"uniform labels, redrawn until every robot has min_per_robot",
+                  [] { return std::make_unique<RandomAllocator>(); }}},
+      {"spectral", {"spectral clustering of the 10-nearest-neighbour graph (the paper's ablation)",
+                    [] { return std::make_unique<SpectralAllocator>(); }}},
+      {"search", {"k-means, then route-to-route local search over whole plans: the reference solver",
+                  [] { return std::make_unique<SearchAllocator>(); }}},
   };
   return factories;
 }
@@ -58,10 +67,16 @@ std::vector<int> labels_of(const Plan& plan, int waypoints) {
 
 std::unique_ptr<Allocator> make_allocator(std::string_view name) {
   const auto& factories = registry();
-  if (auto it = factories.find(name); it != factories.end()) return it->second();
+  if (auto it = factories.find(name); it != factories.end()) return it->second.make();
   std::string known;
   for (const auto& [key, _] : factories) known += (known.empty() ? "" : ", ") + key;
   throw Error("unknown allocator '" + std::string(name) + "' (known: " + known + ")");
+}
+
+std::string_view allocator_summary(std::string_view name) {
+  const auto& factories = registry();
+  const auto it = factories.find(name);
+  return it == factories.end() ? std::string_view() : it->second.summary;
 }
 
 std::vector<std::string> allocator_names() {

@@ -59,6 +59,7 @@ std::vector<int> labels_of(const Plan& plan, int waypoints);
 // Registered: "random", "kmeans", "spectral", "mincut", "exact-mtsp". Unknown name: mrta::Error listing the known ones.
 std::unique_ptr<Allocator> make_allocator(std::string_view name);
 std::vector<std::string> allocator_names();
+std::string_view allocator_summary(std::string_view name);  // one line; empty for an unknown name
 
 // The frame of the clustering allocators (kmeans, spectral, mincut): `cluster`
 // labels the allocatable waypoints (a shared depot left out) with robots

@@ -1,6 +1,7 @@
 // The planner registry and tour_length.
 #include "solvers/planner.hpp"
 
+#include <algorithm>
 #include <array>
 #include <functional>
 
@@ -26,15 +27,20 @@ namespace {
 
 struct Entry {
   std::string_view name;
+  std::string_view summary;  // one line for `mrta planners`
   std::function<std::unique_ptr<Planner>(const PlannerOptions&)> make;
 };
 
 const std::array<Entry, 4>& registry() {
   static const std::array<Entry, 4> entries{{
-      {"exact", [](const PlannerOptions&) { return make_exact_planner(); }},
-      {"nearest", [](const PlannerOptions&) { return make_nearest_planner(); }},
-      {"two-opt", [](const PlannerOptions&) { return make_two_opt_planner(); }},
-      {"ils", [](const PlannerOptions& options) { return make_ils_planner(options); }},
+      {"exact", "Held-Karp dynamic programming: the optimal tour, up to 12 stops per robot",
+       [](const PlannerOptions&) { return make_exact_planner(); }},
+      {"nearest", "nearest-neighbour construction alone: microseconds, about 20 % above optimal",
+       [](const PlannerOptions&) { return make_nearest_planner(); }},
+      {"two-opt", "greedy and nearest-neighbour starts improved by 2-opt and Or-opt: within ~1 % in < 0.1 ms at N=100",
+       [](const PlannerOptions&) { return make_two_opt_planner(); }},
+      {"ils", "iterated local search (double-bridge kicks) around two-opt: within ~0.3 %, a few ms per tour",
+       [](const PlannerOptions& options) { return make_ils_planner(options); }},
   }};
   return entries;
 }
@@ -44,9 +50,17 @@ const std::array<Entry, 4>& registry() {
 std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerOptions& options) {
   for (const Entry& entry : registry())
     if (entry.name == name) return entry.make(options);
+  std::vector<std::string> names = planner_names();
+  std::sort(names.begin(), names.end());
   std::string known;
-  for (const Entry& entry : registry()) known += (known.empty() ? "" : ", ") + std::string(entry.name);
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
   throw Error("unknown planner '" + std::string(name) + "' (known: " + known + ")");
+}
+
+std::string_view planner_summary(std::string_view name) {
+  for (const Entry& entry : registry())
+    if (entry.name == name) return entry.summary;
+  return {};
 }
 
 std::vector<std::string> planner_names() {

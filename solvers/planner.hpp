@@ -61,6 +61,7 @@ class Planner {
 // Unknown name: mrta::Error listing the known ones.
 std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerOptions& options = {});
 std::vector<std::string> planner_names();
+std::string_view planner_summary(std::string_view name);  // one line; empty for an unknown name
 inline constexpr std::string_view default_planner = "two-opt";
 
 }  // namespace mrta

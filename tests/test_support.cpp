@@ -20,7 +20,8 @@ std::filesystem::path tsplib_file(const std::string& file) {
 }
 
 std::filesystem::path source_file(const std::string& relative) {
-  return std::filesystem::path(__FILE__).parent_path().parent_path() / relative;
+  // Not __FILE__: ccache with a base_dir compiles with relative paths.
+  return std::filesystem::path(MRTA_SOURCE_DIR) / relative;
 }
 
 std::filesystem::path scratch_dir(const std::string& tag) {

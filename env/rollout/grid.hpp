@@ -83,8 +83,11 @@ DistanceMatrix grid_distances(const Scenario& scenario, const OccupancyGrid& gri
 // blocked cell leaves by the nearest free cell but cannot be reached. The
 // Dijkstras run on `workers` when given, with the same result. Unreachable
 // pairs: the mrta::Error above, naming the nodes by label(i).
+// `progress`, when set, is told (done, total) as each node's field is finished:
+// one call at a time, from whichever thread finished it.
+using DistanceProgress = std::function<void(int done, int total)>;
 DistanceMatrix field_distances(const OccupancyGrid& grid, const std::vector<Point>& nodes,
                                const std::function<std::string(int)>& label, const std::string& source,
-                               WorkerPool* workers = nullptr);
+                               WorkerPool* workers = nullptr, const DistanceProgress& progress = {});
 
 }  // namespace mrta::rollout

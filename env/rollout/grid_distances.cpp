@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <queue>
 
@@ -104,8 +105,10 @@ std::vector<double> distance_field(const OccupancyGrid& grid, const Point& from)
 
 DistanceMatrix field_distances(const OccupancyGrid& grid, const std::vector<Point>& nodes,
                                const std::function<std::string(int)>& label, const std::string& source,
-                               WorkerPool* workers) {
+                               WorkerPool* workers, const DistanceProgress& progress) {
   const int n = static_cast<int>(nodes.size());
+  std::mutex progress_mutex;
+  int done = 0;
   const auto at = [n](int i, int j) { return static_cast<std::size_t>(i) * n + j; };
   // directed(i, j): from node i's field to node j's point; a blocked target cell is unreachable.
   std::vector<double> directed(static_cast<std::size_t>(n) * n, inf);
@@ -117,6 +120,10 @@ DistanceMatrix field_distances(const OccupancyGrid& grid, const std::vector<Poin
       if (!grid.free_at(p)) continue;
       const Point centre = grid.centre(cell % grid.cols(), cell / grid.cols());
       directed[at(i, j)] = field[static_cast<std::size_t>(cell)] + std::hypot(p.x - centre.x, p.y - centre.y);
+    }
+    if (progress) {
+      const std::lock_guard lock(progress_mutex);
+      progress(++done, n);
     }
   };
   if (workers)

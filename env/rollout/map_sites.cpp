@@ -90,7 +90,7 @@ SitePool map_site_pool(const Scenario& scenario, const MapSitesDef& def, const s
     return fmt::format("robot {}'s start", i - count);
   };
   if (def.grid_distances) {
-    pool.distances = field_distances(grid, nodes, label, source, workers);
+    pool.distances = field_distances(grid, nodes, label, source, workers, def.progress);
   } else {
     Points all(static_cast<Eigen::Index>(nodes.size()), 2);
     for (std::size_t i = 0; i < nodes.size(); ++i) all.row(static_cast<Eigen::Index>(i)) << nodes[i].x, nodes[i].y;

@@ -21,6 +21,7 @@ struct MapSitesDef {
   bool grid_distances = true;     // false: Euclidean distances between the sites
   bool with_starts = false;       // append the robots' starts (docks) to the distances
   int max_sites = 4000;           // more is an mrta::Error: the matrix is (P+K)² doubles
+  DistanceProgress progress;      // told (done, total) nodes as grid distances are computed (seconds on a large map)
 };
 
 // The workspace frame: offset (0, 0), scale max(width, height).

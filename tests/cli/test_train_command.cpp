@@ -75,9 +75,14 @@ TEST(TrainCommand, OnTheWarehouseMapWithGridDistancesThenSolvesItsScenario) {
   // From the docks: trained with them, solved and rolled out with them.
   const auto docked = dir.parent_path() / "docked";
   const auto from_docks = run_cli("train --agent mlp --agent-option hidden=16 --waypoints 17 --batch 8 "
-                                  "--validation-size 8 --quiet --steps 3 --scenario '" + warehouse +
+                                  "--validation-size 8 --steps 3 --scenario '" + warehouse +
                                   "' --distance grid --site-spacing 2 --from-starts --out '" + docked.string() + "'");
   ASSERT_EQ(from_docks.exit_code, 0) << from_docks.err;
+  // Not quiet: the map's distances show progress (plain lines in a log) before the first step.
+  const auto distances = from_docks.err.find("map distances");
+  ASSERT_NE(distances, std::string::npos) << from_docks.err;
+  EXPECT_NE(from_docks.err.find("map distances done in"), std::string::npos) << from_docks.err;
+  EXPECT_LT(distances, from_docks.err.find("train mlp")) << from_docks.err;
   const auto plan_file = dir.parent_path() / "plan.json";
   const auto docked_plan = run_cli("solve --scenario '" + warehouse + "' --from-starts --distance grid --json --agent '" +
                                    docked.string() + "'");

@@ -42,6 +42,31 @@ TEST(MapSites, WaypointsFirstThenFreeReachableLatticeSites) {
     }
 }
 
+TEST(MapSites, ProgressCountsEveryNodesDistancesOnceInOrderAndChangesNothing) {
+  const Scenario s = warehouse();
+  MapSitesDef def;
+  def.spacing = 2.0;
+  std::vector<std::pair<int, int>> calls;
+  def.progress = [&](int done, int total) { calls.emplace_back(done, total); };  // serialised by the pool
+  WorkerPool workers(2);
+  const SitePool pool = map_site_pool(s, def, "warehouse.json", &workers);
+  ASSERT_EQ(static_cast<int>(calls.size()), pool.size());
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].first, static_cast<int>(i) + 1);
+    EXPECT_EQ(calls[i].second, pool.size());
+  }
+  MapSitesDef quiet = def;
+  quiet.progress = nullptr;
+  const SitePool same = map_site_pool(s, quiet, "warehouse.json", &workers);
+  for (int i = 0; i < pool.size(); ++i)
+    for (int j = 0; j < pool.size(); ++j) ASSERT_EQ(pool.distances(i, j), same.distances(i, j)) << i << "-" << j;
+  // Euclidean distances take no time: no progress.
+  calls.clear();
+  def.grid_distances = false;
+  map_site_pool(s, def, "warehouse.json");
+  EXPECT_TRUE(calls.empty());
+}
+
 TEST(MapSites, EuclideanPoolAndAPocketNoRobotCanReach) {
   // A closed box of walls around (7, 3): its inside is free but unreachable.
   const Scenario s = parse_scenario(nlohmann::json::parse(R"({"workspace": {"width": 10, "height": 6},
