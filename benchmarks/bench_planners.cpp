@@ -9,6 +9,10 @@
 // BM_PlannerUniform/<planner>/<n>: n = 20, 50, 100 waypoints uniform on the
 // unit square (Pcg64 seed 1), real Euclidean distances; counter length in
 // unit-square units. exact runs at n = 8, 10, 12 instead: Held–Karp stops at 12.
+//
+// BM_PlannerDepotOpen/<planner>/<n>: n = 8, 12 stops uniform on the unit
+// square, an open tour from a depot (a fleet's shared-depot route), where
+// two-opt adds its small-problem kicks; counter gap_pct against Held–Karp.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -86,6 +90,26 @@ void BM_PlannerUniform(benchmark::State& state, const std::string& planner_name)
   run(state, *planner, dist);
 }
 
+void BM_PlannerDepotOpen(benchmark::State& state, const std::string& planner_name) {
+  const int n = static_cast<int>(state.range(0));
+  mrta::Pcg64 rng(2);
+  mrta::Points points(n + 1, 2);  // the last point is the depot
+  for (int i = 0; i <= n; ++i) points.row(i) << rng.uniform(), rng.uniform();
+  const mrta::DistanceMatrix dist(points);
+  const std::vector<int> stops = all_stops(n);
+  const mrta::TourEnds ends{n, true};
+  const auto planner = mrta::make_planner(planner_name);
+  mrta::Tour tour;
+  planner->plan(dist, stops, ends, 1, tour);
+  for (auto _ : state) {
+    planner->plan(dist, stops, ends, 1, tour);
+    const double length = tour.length;
+    benchmark::DoNotOptimize(length);
+  }
+  const double optimum = mrta::make_planner("exact")->plan(dist, stops, ends).length;
+  state.counters["gap_pct"] = benchmark::Counter(100.0 * (tour.length / optimum - 1.0));
+}
+
 // One registration per planner and instance, so names read BM_PlannerTsplib/two-opt/kroA100.
 const bool registered = [] {
   for (const std::string& planner : mrta::planner_names()) {
@@ -100,6 +124,8 @@ const bool registered = [] {
           ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_PlannerUniform/" + planner).c_str(), BM_PlannerUniform, planner)
         ->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_PlannerDepotOpen/" + planner).c_str(), BM_PlannerDepotOpen, planner)
+        ->Arg(8)->Arg(12)->Unit(benchmark::kMicrosecond);
   }
   return true;
 }();

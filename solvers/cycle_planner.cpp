@@ -5,7 +5,7 @@ namespace mrta {
 void CyclePlanner::plan(const DistanceMatrix& dist, std::span<const int> stops, TourEnds ends,
                         std::uint64_t seed, Tour& out) {
   problem_.build(dist, stops, ends);
-  if (static_cast<int>(stops.size()) <= exact_stops_)
+  if (static_cast<int>(stops.size()) <= exact_stops_ || problem_.size() <= exact_nodes_)
     held_karp_.solve(problem_, cycle_);
   else
     solve_cycle(problem_, seed, cycle_);

@@ -3,6 +3,7 @@
 // read the cycle back as a tour and measure it with tour_length.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -20,16 +21,21 @@ class CyclePlanner : public Planner {
             Tour& out) final;
 
  protected:
-  // Calls with at most `exact_stops` stops go to Held–Karp instead of solve_cycle.
-  // Every such call can then run without allocating (an origin and a dummy add two nodes).
-  explicit CyclePlanner(int exact_stops) : exact_stops_(exact_stops) { held_karp_.reserve(exact_stops + 2); }
+  // Calls with at most `exact_stops` stops, or at most `exact_nodes` local nodes
+  // (stops plus an origin and an open end's dummy), go to Held–Karp instead of
+  // solve_cycle. Every such call can then run without allocating.
+  explicit CyclePlanner(int exact_stops, int exact_nodes = 0)
+      : exact_stops_(exact_stops), exact_nodes_(exact_nodes) {
+    held_karp_.reserve(std::max(exact_stops + 2, exact_nodes));
+  }
 
   // Writes a cycle over `problem` (a permutation of 0..n) into `cycle`;
-  // called only for more than exact_stops stops.
+  // called only for problems Held–Karp does not take.
   virtual void solve_cycle(const CycleProblem& problem, std::uint64_t seed, std::vector<int>& cycle) = 0;
 
  private:
   int exact_stops_;
+  int exact_nodes_;
   CycleProblem problem_;
   HeldKarp held_karp_;
   std::vector<int> cycle_;

@@ -10,6 +10,7 @@ target_link_libraries(mrta_tests PRIVATE mrta_cli GTest::gtest GTest::gtest_main
 get_filename_component(MRTA_DEFAULT_DATA ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 target_compile_definitions(mrta_tests PRIVATE
   MRTA_DEFAULT_DATA="${MRTA_DEFAULT_DATA}"
+  MRTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MRTA_CLI_PATH="$<TARGET_FILE:mrta>")
 add_dependencies(mrta_tests mrta)
 gtest_discover_tests(mrta_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

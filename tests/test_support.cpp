@@ -19,9 +19,8 @@ std::filesystem::path tsplib_file(const std::string& file) {
   return std::filesystem::exists(path) ? path : std::filesystem::path{};
 }
 
-std::filesystem::path source_file(const std::string& relative) {
-  return std::filesystem::path(__FILE__).parent_path().parent_path() / relative;
-}
+// An absolute path from CMake: __FILE__ is relative when ccache's base_dir rewrites the compile line.
+std::filesystem::path source_file(const std::string& relative) { return std::filesystem::path(MRTA_SOURCE_DIR) / relative; }
 
 std::filesystem::path scratch_dir(const std::string& tag) {
   auto dir = std::filesystem::temp_directory_path() / ("mrta-test-" + std::to_string(::getpid()) + "-" + tag);

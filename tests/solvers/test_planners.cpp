@@ -234,6 +234,50 @@ TEST(TwoOptPlanner, ToursAreTwoOptOptimalInEveryMode) {
   }
 }
 
+// Held–Karp takes every problem of up to 8 local nodes (stops, an origin, an open end's dummy).
+TEST(TwoOptPlanner, SmallProblemsAreSolvedExactly) {
+  const auto two_opt = make_planner("two-opt"), exact = make_planner("exact");
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const Case c = random_case(12, 4 + static_cast<int>(seed % 5), 7000 + seed);
+    for (const TourEnds ends : all_modes(c.origin)) {
+      const int nodes = static_cast<int>(c.stops.size()) + (ends.origin >= 0) + ends.open;
+      if (nodes > 8) continue;
+      EXPECT_EQ(two_opt->plan(c.dist, c.stops, ends).length, exact->plan(c.dist, c.stops, ends).length)
+          << "seed " << seed << ", " << describe(ends);
+    }
+  }
+}
+
+// The issue-11 case: small open routes from a shared depot, whose local optimum
+// depended on the order the stops came in (8.1 % above optimal on one 8-stop
+// route). Each case is planned in ten stop orders; every one must come close
+// to the optimum. The four starts alone ended up to 4.5-5.5 % above it here.
+TEST(TwoOptPlanner, SmallDepotRoutesAreCloseToOptimalInAnyStopOrder) {
+  const auto two_opt = make_planner("two-opt"), exact = make_planner("exact");
+  for (const bool open : {true, false})
+    for (int stops = 8; stops <= 12; stops += 2) {
+      double worst = 0.0, total = 0.0;
+      int count = 0;
+      for (std::uint64_t seed = 0; seed < 60; ++seed) {
+        Case c = random_case(stops + 1, stops, 8000 + 100 * stops + seed);
+        const TourEnds ends{c.origin, open};
+        const double optimum = exact->plan(c.dist, c.stops, ends).length;
+        Pcg64 shuffle(seed);
+        for (int order = 0; order < 10; ++order) {
+          for (int i = stops - 1; i > 0; --i)
+            std::swap(c.stops[i], c.stops[static_cast<int>(shuffle.below(static_cast<std::uint64_t>(i + 1)))]);
+          const double gap = two_opt->plan(c.dist, c.stops, ends).length / optimum - 1.0;
+          worst = std::max(worst, gap);
+          total += gap;
+          ++count;
+        }
+      }
+      SCOPED_TRACE(std::to_string(stops) + (open ? " open" : " closed") + " stops from a depot");
+      EXPECT_LE(worst, 0.015);
+      EXPECT_LE(total / count, 0.0005);
+    }
+}
+
 TEST(IlsPlanner, NeverWorseThanTwoOpt) {
   const auto two_opt = make_planner("two-opt");
   const auto ils = make_planner("ils", {.ils_iterations = 200});
