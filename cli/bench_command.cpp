@@ -1,6 +1,6 @@
-// `mrta bench paper|generalisation|minmax|classic [--repetitions R] [--tsplib DIR]
-//   [--agent SPEC]... [--no-shipped] [--quick] [--refine BUDGET] [--search-budget BUDGET]
-//   [--search-runs N] [--threads T] [--out DIR] [--quiet]`
+// `mrta bench paper|generalisation|minmax|classic|dan [--repetitions R] [--instances N]
+//   [--tsplib DIR] [--agent SPEC]... [--no-shipped] [--quick] [--refine BUDGET]
+//   [--search-budget BUDGET] [--search-runs N] [--threads T] [--out DIR] [--quiet]`
 // Prints the suite's Markdown table and writes DIR/<suite>.csv, DIR/<suite>.md
 // (headed by the command, the date, the machine and the build) and
 // DIR/<suite>.svg, the table as a bar chart (`mrta plot bench`).
@@ -13,6 +13,7 @@
 #include <iostream>
 #include <thread>
 
+#include "benchmarks/suite/dan_test_set.hpp"
 #include "benchmarks/suite/suites.hpp"
 #include "cli/bar_chart.hpp"
 #include "cli/commands.hpp"
@@ -26,11 +27,12 @@ namespace {
 struct BenchArgs {
   std::string suite;
   int repetitions = 0;
+  int instances = 0;  // dan
   std::string tsplib;
   std::vector<std::string> agents;
   bool no_shipped = false;
   bool quick = false;
-  std::string refine = "20";
+  std::string refine;  // empty: the suite's default_refine
   std::string search_budget = "1000";
   int search_runs = 3;
   int threads = 0;
@@ -54,8 +56,12 @@ std::string cpu_model() {
 
 // The command as it could be typed again: every setting, defaults included.
 std::string command_line(const BenchArgs& args) {
-  std::string line = fmt::format("mrta bench {} --repetitions {} --refine {} --search-budget {} --search-runs {}",
-                                 args.suite, args.repetitions, args.refine, args.search_budget, args.search_runs);
+  // dan counts test instances where the other suites count repetitions.
+  const std::string count = args.suite == "dan"
+                                ? fmt::format("--instances {}", args.instances ? args.instances : bench::dan_test_size)
+                                : fmt::format("--repetitions {}", args.repetitions);
+  std::string line = fmt::format("mrta bench {} {} --refine {} --search-budget {} --search-runs {}", args.suite,
+                                 count, args.refine, args.search_budget, args.search_runs);
   for (const auto& agent : args.agents) line += " --agent " + agent;
   if (args.no_shipped) line += " --no-shipped";
   if (args.quick) line += " --quick";
@@ -63,15 +69,16 @@ std::string command_line(const BenchArgs& args) {
 }
 
 std::string provenance(const BenchArgs& args) {
+  const std::string notes = bench::suite_notes(args.suite).empty() ? "" : bench::suite_notes(args.suite) + "\n\n";
   const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   return fmt::format(
       "# mrta bench {}\n\n"
       "- command: `{}`{}\n- date: {:%Y-%m-%d %H:%M} UTC\n- machine: {}, {} hardware threads\n"
       "- build: GCC {}, -march={}\n\n"
       "Costs in the instance's distance units; time is one allocate-and-plan (with refine: and the search). "
-      "Route sizes are per robot, largest tour first. *Italic* rows are quoted from the literature.\n\n",
+      "Route sizes are per robot, largest tour first. *Italic* rows are quoted from the literature.\n\n{}",
       args.suite, command_line(args), args.quick ? " (quick: a smoke test, not a result)" : "", fmt::gmtime(now),
-      cpu_model(), std::thread::hardware_concurrency(), __VERSION__, MRTA_BUILD_ARCH);
+      cpu_model(), std::thread::hardware_concurrency(), __VERSION__, MRTA_BUILD_ARCH, notes);
 }
 
 }  // namespace
@@ -79,15 +86,18 @@ std::string provenance(const BenchArgs& args) {
 void add_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Run a benchmark suite and write its table (Markdown, CSV)");
-  cmd->add_option("suite", args->suite, "paper, generalisation, minmax or classic")->required();
+  cmd->add_option("suite", args->suite, "paper, generalisation, minmax, classic or dan")->required();
   cmd->add_option("--repetitions", args->repetitions,
-                  "Seeds per baseline and policy samples per agent (0: the suite's default, 65 or 20)")
+                  "Seeds per baseline and policy samples per agent (0: the suite's default, 65 or 20; not for dan)")
+      ->capture_default_str();
+  cmd->add_option("--instances", args->instances, "dan: the first N of DAN's 500 test instances (0: all 500)")
       ->capture_default_str();
   cmd->add_option("--tsplib", args->tsplib, "Folder of the TSPLIB .tsp files (default: $MRTA_DATA/tsplib)");
   cmd->add_option("--agent", args->agents, "Also measure this agent (checkpoint, run folder, shipped name); repeatable");
-  cmd->add_flag("--no-shipped", args->no_shipped, "Leave out the shipped moe models");
-  cmd->add_flag("--quick", args->quick, "One or two cells, 2 repetitions, tiny budgets: a smoke test");
-  cmd->add_option("--refine", args->refine, "Search budget of each +refine row: rounds or time")->capture_default_str();
+  cmd->add_flag("--no-shipped", args->no_shipped, "Leave out the shipped models");
+  cmd->add_flag("--quick", args->quick,
+                "One or two cells (dan: every cell, 2 instances), 2 repetitions, tiny budgets: a smoke test");
+  cmd->add_option("--refine", args->refine, "Search budget of each +refine row: rounds or time (default 20; dan 50ms)");
   cmd->add_option("--search-budget", args->search_budget, "Budget of each run of the search reference")
       ->capture_default_str();
   cmd->add_option("--search-runs", args->search_runs, "Seeded runs of the search reference per cell; the best counts")
@@ -99,8 +109,10 @@ void add_bench(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
 
   cmd->callback([args] {
+    if (args->refine.empty()) args->refine = bench::default_refine(args->suite);
     bench::SuiteDef def;
     def.repetitions = args->repetitions;
+    def.instances = args->instances;
     def.tsplib = tsplib_dir(*args);
     def.agents = args->agents;
     def.shipped = !args->no_shipped;

@@ -60,6 +60,7 @@ std::vector<Solution> run_method(const Cell& cell, const Method& method, int rep
     def.metric = cell.metric;
     def.seed = static_cast<std::uint64_t>(r);
     def.refine = method.refine;
+    def.samples = method.samples;
     solutions[static_cast<std::size_t>(r)] = solve(cell.instance(r), def, *allocator);
   });
   return solutions;

@@ -2,9 +2,11 @@
 // threads with results in repetition order, so a table does not depend on
 // the thread count (times do, a little: Table II's timings run on one thread).
 //
-// A repetition r is solve() with seed r for a baseline; for an agent it is
-// one sample of its policy (seed r), or its greedy allocation; `search` and
-// `+refine` rows take their budget from the method.
+// A repetition r is solve() of the cell's instance r (the same instance every
+// time for a fixed cell) with seed r: for a baseline one seeded run; for an
+// agent one sample of its policy (seed r), its greedy allocation, or the best
+// of `samples` policy samples; `search` and `+refine` rows take their budget
+// from the method.
 #pragma once
 
 #include <functional>
@@ -25,6 +27,7 @@ struct Method {
   std::string allocator;               // a registered allocator, or empty for an agent
   std::string agent;                   // agent spec: checkpoint, run folder or shipped model name
   bool sample = true;                  // agent: each repetition one policy sample; false: greedy
+  int samples = 0;                     // agent, sample false: > 1 = best of this many samples (SolveDef::samples)
   std::optional<SearchBudget> refine;  // then route-to-route search with this budget
   SearchBudget search{1000, 0.0};      // allocator "search": its own budget
 };
@@ -44,10 +47,11 @@ inline Method agent_method(std::string label, std::string spec, bool sample) {
 }
 
 // What is solved: an instance per repetition (one fixed instance, or a seeded
-// generated one per repetition) under one problem and metric.
+// generated one per repetition, or a test set's instance r) under one problem and metric.
 struct Cell {
   std::string suite, name;             // name: the instance column ("kroA100", "uniform N=50")
   std::function<Instance(int repetition)> instance;
+  bool fixed = true;                   // the same instance for every repetition
   int waypoints = 0;
   ProblemDef problem;
   Metric metric = Metric::euclidean;

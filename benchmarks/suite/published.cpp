@@ -52,6 +52,18 @@ const Table lkh3 = {
     {{"kroA100", 5}, 23139}, {{"kroA150", 5}, 27990}, {{"kroB150", 5}, 27616}, {{"kroA200", 5}, 29916},
 };
 
+// DAN Table 1, mean makespan over the 500 test instances; -1: not published.
+struct DanCell {
+  int n, robots;
+  std::vector<double> costs;  // in the order of dan_methods
+};
+const std::vector<std::string> dan_methods = {"OR-Tools", "DAN greedy", "DAN s.64", "Hu et al. 2020", "ScheduleNet"};
+const std::vector<DanCell> dan_table1 = {
+    {50, 5, {2.04, 2.29, 2.12, 2.12, 2.37}},  {50, 10, {1.96, 2.03, 1.95, 1.95, 2.10}},
+    {100, 5, {2.36, 2.72, 2.55, 2.48, 2.88}}, {100, 10, {2.29, 2.17, 2.05, 2.09, 2.23}},
+    {200, 10, {2.57, 2.40, 2.29, -1, 2.50}},  {200, 20, {2.59, 2.15, 2.07, -1, 2.44}},
+};
+
 }  // namespace
 
 std::optional<double> paper_cplex(std::string_view instance, int robots) { return look_up(cplex, instance, robots); }
@@ -72,6 +84,15 @@ std::vector<Published> minmax_published(std::string_view instance, int robots) {
   for (std::size_t c = 0; c < columns.size(); ++c)
     if (columns[c] == robots)
       for (const auto& [method, costs] : *table) out.push_back({method, costs[c]});
+  return out;
+}
+
+std::vector<Published> dan_published(int n, int robots) {
+  std::vector<Published> out;
+  for (const DanCell& cell : dan_table1)
+    if (cell.n == n && cell.robots == robots)
+      for (std::size_t c = 0; c < dan_methods.size(); ++c)
+        if (cell.costs[c] > 0.0) out.push_back({dan_methods[c], cell.costs[c]});
   return out;
 }
 

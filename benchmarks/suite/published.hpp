@@ -5,6 +5,9 @@
 //   Min-max mTSP, shared depot at TSPLIB node 1: best-known values and the
 //     published DAN x64, ScheduleNet x64, NCE and OR-Tools results.
 //   Classic min-sum mTSP, shared depot at node 1, TSPLIB rounded distances: LKH-3.
+//   DAN's test set (500 uniform instances, shared depot, min-max): DAN Table 1's
+//     mean makespans of OR-Tools, DAN (greedy and best of 64 samples), Hu et al.
+//     2020 and ScheduleNet (Cao et al., DARS 2022).
 #pragma once
 
 #include <optional>
@@ -28,5 +31,8 @@ std::optional<double> paper_moe_means(std::string_view instance, int robots);   
 std::optional<double> minmax_best_known(std::string_view instance, int robots);  // eil51, berlin52
 std::vector<Published> minmax_published(std::string_view instance, int robots);
 std::optional<double> classic_lkh3(std::string_view instance, int robots);
+// DAN Table 1 for n waypoints (the depot counted) and `robots`; empty for other cells.
+// Hu et al. 2020 has no n = 200 results.
+std::vector<Published> dan_published(int n, int robots);
 
 }  // namespace mrta::bench

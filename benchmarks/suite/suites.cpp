@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "benchmarks/suite/bench_runner.hpp"
+#include "benchmarks/suite/dan_test_set.hpp"
 #include "benchmarks/suite/published.hpp"
 #include "env/error.hpp"
 #include "env/generators.hpp"
@@ -54,6 +56,19 @@ Cell uniform_cell(const std::string& suite, int waypoints, ProblemDef problem) {
   cell.name = fmt::format("uniform N={}", waypoints);
   cell.waypoints = waypoints;
   cell.instance = [waypoints](int r) { return uniform_instance(waypoints, static_cast<std::uint64_t>(r)); };
+  cell.fixed = false;
+  cell.problem = problem;
+  return cell;
+}
+
+// Repetition r of a DAN cell is the test set's instance r.
+Cell dan_cell(int waypoints, ProblemDef problem) {
+  Cell cell;
+  cell.suite = "dan";
+  cell.name = fmt::format("DAN n={}", waypoints);
+  cell.waypoints = waypoints;
+  cell.instance = [waypoints](int r) { return dan_instance(waypoints, r); };
+  cell.fixed = false;
   cell.problem = problem;
   return cell;
 }
@@ -64,7 +79,7 @@ ProblemDef problem_of(int robots, Objective objective, bool shared_depot) {
   problem.objective = objective;
   if (shared_depot) {
     problem.depot = DepotKind::shared;
-    problem.depot_index = 0;  // TSPLIB node 1
+    problem.depot_index = 0;  // TSPLIB node 1; DAN's depot
   }
   return problem;
 }
@@ -80,6 +95,27 @@ std::vector<std::string> agents_for(const SuiteDef& def, int robots, const std::
       const std::string name = fmt::format("moe-n{}-k{}", n, robots);
       if (std::filesystem::exists(default_models_dir() / (name + ".agent"))) specs.push_back(name);
     }
+  for (const auto& spec : def.agents)
+    if (robots_of_agent(spec) == robots) specs.push_back(spec);
+  return specs;
+}
+
+// The agents of a DAN cell with K robots. Shipped: the models/ files named
+// minmax-depot*.agent, the prefix being what says a model was trained for
+// min-max from a shared depot; then the user's --agent specs. Each only
+// where it allocates to the cell's K (its checkpoint's robot count).
+std::vector<std::string> dan_agents_for(const SuiteDef& def, int robots) {
+  std::vector<std::string> shipped;
+  if (def.shipped && std::filesystem::is_directory(default_models_dir()))
+    for (const auto& entry : std::filesystem::directory_iterator(default_models_dir())) {
+      const auto& file = entry.path();
+      if (file.extension() == ".agent" && file.stem().string().starts_with("minmax-depot"))
+        shipped.push_back(file.stem().string());
+    }
+  std::sort(shipped.begin(), shipped.end());  // directory order is the file system's
+  std::vector<std::string> specs;
+  for (const auto& spec : shipped)
+    if (robots_of_agent(spec) == robots) specs.push_back(spec);
   for (const auto& spec : def.agents)
     if (robots_of_agent(spec) == robots) specs.push_back(spec);
   return specs;
@@ -205,7 +241,51 @@ std::vector<CellPlan> classic_plans(const SuiteDef& def) {
   return plans;
 }
 
+// DAN's Table 1: n (counting the depot) x m robots.
+const std::vector<std::pair<int, int>> dan_cells = {{50, 5}, {50, 10}, {100, 5}, {100, 10}, {200, 10}, {200, 20}};
+constexpr int dan_samples = 64;  // DAN's "s.64": the best of 64 sampled solutions
+
+// Per cell every baseline alone and +refine, then each fitting agent greedy,
+// best of 64 and greedy +refine; the reference is the best published learned
+// result (DAN s.64 or Hu et al. 2020), the bar the issue sets for a model.
+std::vector<CellPlan> dan_plans(const SuiteDef& def) {
+  if (def.repetitions != 0)
+    throw Error("bench dan: each test instance is solved once, seeded with its index; choose how many with "
+                "--instances, not --repetitions");
+  if (def.instances < 0 || def.instances > dan_test_size)
+    throw Error(fmt::format("bench dan: --instances must be 1..{} (DAN's test set), got {}", dan_test_size,
+                            def.instances));
+  const int instances = def.quick ? 2 : def.instances > 0 ? def.instances : dan_test_size;
+  std::vector<CellPlan> plans;
+  for (auto [n, m] : dan_cells) {
+    CellPlan plan;
+    plan.cell = dan_cell(n, problem_of(m, Objective::max, true));
+    plan.methods = methods_for(def, {}, true);
+    for (const auto& spec : dan_agents_for(def, m)) {
+      const std::string label = agent_label(spec);
+      plan.methods.push_back(agent_method(label + " (greedy)", spec, false));
+      Method best = agent_method(fmt::format("{} (best of {})", label, dan_samples), spec, false);
+      best.samples = dan_samples;
+      plan.methods.push_back(best);
+      Method refined = agent_method(label + " (greedy)+refine", spec, false);
+      refined.refine = def.refine;
+      plan.methods.push_back(refined);
+    }
+    plan.repetitions = instances;
+    plan.published = dan_published(n, m);
+    for (const Published& quoted : plan.published)
+      if (quoted.method == "DAN s.64" || quoted.method == "Hu et al. 2020")
+        if (!plan.reference_cost || quoted.cost < *plan.reference_cost) plan.reference_cost = quoted.cost;
+    plan.reference_name = "best published learned";
+    plans.push_back(std::move(plan));
+  }
+  return plans;
+}
+
 std::vector<CellPlan> plans_of(const std::string& name, const SuiteDef& def) {
+  if (name != "dan" && def.instances != 0)
+    throw Error("bench " + name + ": --instances is for the dan suite; the others repeat with --repetitions");
+  if (name == "dan") return dan_plans(def);
   if (name == "paper") return paper_plans(def);
   if (name == "generalisation") return generalisation_plans(def);
   if (name == "minmax") return minmax_plans(def);
@@ -216,6 +296,18 @@ std::vector<CellPlan> plans_of(const std::string& name, const SuiteDef& def) {
 }
 
 }  // namespace
+
+std::string default_refine(const std::string& suite) { return suite == "dan" ? "50ms" : "20"; }
+
+std::string suite_notes(const std::string& suite) {
+  if (suite != "dan") return "";
+  return "DAN's test set, reproduced bit for bit (NumPy's legacy seeding, float32 coordinates): each row is "
+         "the mean over the first `repetitions` of its 500 instances, each solved once with its index as the seed. "
+         "Min-max (makespan) from the shared depot, waypoint 0, closed tours, real distances in the unit square. "
+         "`search` runs once per instance; \"vs search\" is the gap to its mean. `exact-mtsp` is left out: it "
+         "solves at most 16 waypoints. Reference: the best published learned result of the cell (DAN s.64 or "
+         "Hu et al. 2020), quoted with the other italic rows from DAN Table 1 (Cao et al., DARS 2022).";
+}
 
 std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bool quiet) {
   const auto plans = plans_of(name, def);
@@ -236,7 +328,7 @@ std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bo
       search.search = def.search;
       // A fixed instance: the best of a few seeded runs. Generated instances:
       // one run per instance, and the others' gaps are to its mean.
-      const bool fixed = plan.cell.suite != "generalisation";
+      const bool fixed = plan.cell.fixed;
       BenchRow row = measure(plan.cell, search, fixed ? (def.quick ? 1 : def.search_runs) : plan.repetitions, workers);
       search_best = fixed ? row.best_cost : row.mean_cost;
       rows.push_back(row);

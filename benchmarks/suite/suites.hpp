@@ -10,8 +10,15 @@
 //                  paper's instances.
 //   classic        min-sum mTSP, shared depot at node 1, TSPLIB rounded distances, the
 //                  paper's instances x K = 3, 5, next to LKH-3.
-// --quick keeps one or two cells per suite, two repetitions and tiny search budgets:
-// a smoke test of the whole path in seconds, not a result.
+//   dan            DAN's test set (benchmarks/suite/dan_test_set.hpp): min-max from the
+//                  shared depot (waypoint 0), closed tours, real distances in the unit
+//                  square; n = 50, 100, 200 x DAN Table 1's robot counts; every allocator
+//                  but exact-mtsp (16 waypoints at most), each also +refine; `search`; the
+//                  min-max depot models and --agent specs of the cell's K greedy, best of
+//                  64 samples and greedy +refine; DAN Table 1's rows. A repetition is one
+//                  test instance (seeded with its index), so the suite takes --instances.
+// --quick keeps one or two cells per suite (dan: every cell, 2 instances), two
+// repetitions and tiny search budgets: a smoke test of the whole path in seconds, not a result.
 #pragma once
 
 #include <filesystem>
@@ -25,18 +32,28 @@
 namespace mrta::bench {
 
 struct SuiteDef {
-  int repetitions = 0;                 // 0: the suite's default (paper, minmax, classic 65; generalisation 20)
+  int repetitions = 0;                 // 0: the suite's default (paper, minmax, classic 65; generalisation 20);
+                                       // dan: must stay 0
+  int instances = 0;                   // dan only: the first N of DAN's 500 test instances (0: all)
   std::filesystem::path tsplib;        // folder with the .tsp files
   std::vector<std::string> agents;     // --agent specs, added to the shipped models
   bool shipped = true;                 // the shipped moe models whose K (and N) fit the cell
   bool quick = false;
-  SearchBudget refine{20, 0.0};        // budget of each +refine row's search
+  SearchBudget refine{20, 0.0};        // budget of each +refine row's search (default_refine)
   SearchBudget search{1000, 0.0};      // budget of each run of the search reference
   int search_runs = 3;                 // seeded runs of the search reference; its best is the bar
   int threads = 0;                     // 0: all cores
 };
 
-inline const std::vector<std::string> suite_names = {"paper", "generalisation", "minmax", "classic"};
+inline const std::vector<std::string> suite_names = {"paper", "generalisation", "minmax", "classic", "dan"};
+
+// The +refine budget a suite uses unless told otherwise: "20" rounds, or for
+// dan "50ms", the time budget the issue compares learned solvers at.
+std::string default_refine(const std::string& suite);
+
+// What a suite's table leaves out or counts differently, for the head of its
+// Markdown file; empty when nothing needs saying.
+std::string suite_notes(const std::string& suite);
 
 // Runs suite `name` (unknown: mrta::Error listing suite_names). A missing
 // TSPLIB file is an mrta::Error naming it. Progress with an ETA goes to stderr

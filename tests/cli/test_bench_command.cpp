@@ -2,7 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -14,6 +17,36 @@ std::string read(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// A bench CSV's rows keyed by (waypoints, robots, method), each row's fields by column name.
+using CsvRow = std::map<std::string, std::string>;
+std::map<std::tuple<int, int, std::string>, CsvRow> bench_rows(const std::string& csv) {
+  auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+    return fields;
+  };
+  std::stringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  const auto header = split(line);
+  std::map<std::tuple<int, int, std::string>, CsvRow> rows;
+  while (std::getline(lines, line)) {
+    const auto fields = split(line);
+    CsvRow row;
+    for (std::size_t c = 0; c < header.size() && c < fields.size(); ++c) row[header[c]] = fields[c];
+    rows[{std::stoi(row["waypoints"]), std::stoi(row["robots"]), row["method"]}] = row;
+  }
+  return rows;
+}
+
+// `mrta ARGS` fails with exit code 2 and gives `reason` on stderr.
+void expect_bad_input(const std::string& args, const std::string& reason) {
+  const auto r = test::run_cli(args);
+  EXPECT_EQ(r.exit_code, 2) << args;
+  EXPECT_NE(r.err.find(reason), std::string::npos) << args << ": " << r.err;
 }
 }  // namespace
 
@@ -50,17 +83,77 @@ TEST(BenchCommand, PaperQuickHasEveryAllocatorRefinedAndThePapersValues) {
     EXPECT_NE(csv.find(std::string(",") + method + ","), std::string::npos) << method << " missing:\n" << csv;
 }
 
+// DAN's test set needs no data files: every cell of its Table 1, every
+// allocator alone and refined, search, the published rows, and the rows of an
+// agent of K=5 (trained here for five steps) in the K=5 cells only.
+TEST(BenchCommand, DanQuickHasEveryCellMethodAgentAndPublishedRow) {
+  const auto dir = test::scratch_dir("bench-dan");
+  const auto trained = test::run_cli("train --agent mlp --agent-option hidden=16 --waypoints 20 --robots 5 --batch 8 "
+                                     "--validation-size 8 --validate-every 5 --checkpoint-every 5 --steps 5 --quiet "
+                                     "--out '" + (dir / "k5").string() + "'");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  const auto out = dir / "results";
+  const auto r = test::run_cli("bench dan --quick --quiet --no-shipped --agent '" + (dir / "k5").string() +
+                               "' --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = read(out / "dan.csv"), md = read(out / "dan.md");
+  const auto rows = bench_rows(csv);
+  const std::vector<std::string> measured = {"search",   "random",          "random+refine", "kmeans",
+                                             "kmeans+refine", "spectral", "spectral+refine", "mincut",
+                                             "mincut+refine"};
+  const std::vector<std::string> agent = {"k5 (greedy)", "k5 (best of 64)", "k5 (greedy)+refine"};
+  for (auto [n, m] : std::vector<std::pair<int, int>>{{50, 5}, {50, 10}, {100, 5}, {100, 10}, {200, 10}, {200, 20}}) {
+    std::vector<std::string> expected = measured;
+    if (m == 5) expected.insert(expected.end(), agent.begin(), agent.end());
+    for (const auto& method : expected) {
+      const auto it = rows.find({n, m, method});
+      ASSERT_NE(it, rows.end()) << "n=" << n << " m=" << m << " " << method << " missing:\n" << csv;
+      const CsvRow& row = it->second;
+      EXPECT_EQ(row.at("instance"), "DAN n=" + std::to_string(n));
+      EXPECT_EQ(row.at("objective"), "max");
+      EXPECT_EQ(row.at("depot"), "0");  // shared, at waypoint 0
+      EXPECT_EQ(row.at("repetitions"), "2") << method;  // --quick: two test instances
+      EXPECT_GT(std::stod(row.at("mean_cost")), 0.5) << method;
+      EXPECT_FALSE(row.at("gap_to_search_pct").empty()) << method;
+      EXPECT_EQ(row.at("reference_name"), "best published learned");
+    }
+    if (m != 5) {
+      for (const auto& method : agent) EXPECT_EQ(rows.count({n, m, method}), 0u) << "n=" << n << " m=" << m;
+    }
+    for (const char* method : {"OR-Tools", "DAN greedy", "DAN s.64", "ScheduleNet"})
+      EXPECT_EQ(rows.count({n, m, method}), 1u) << "n=" << n << " m=" << m << " " << method;
+    EXPECT_EQ(rows.count({n, m, "Hu et al. 2020"}), n == 200 ? 0u : 1u) << "n=" << n << " m=" << m;
+    EXPECT_EQ(rows.count({n, m, "exact-mtsp"}), 0u);
+  }
+  // Each repetition is another test instance, so the two costs differ.
+  const CsvRow& kmeans = rows.at({50, 5, "kmeans"});
+  EXPECT_LT(std::stod(kmeans.at("best_cost")), std::stod(kmeans.at("mean_cost")));
+  EXPECT_EQ(rows.at({50, 5, "DAN s.64"}).at("mean_cost"), "2.120000");
+  EXPECT_EQ(rows.at({200, 20, "ScheduleNet"}).at("mean_cost"), "2.440000");
+  EXPECT_EQ(rows.at({100, 5, "kmeans"}).at("reference_cost"), "2.480000");  // Hu et al. below DAN s.64
+  EXPECT_NE(md.find("- command: `mrta bench dan --instances 500 --refine 50ms "), std::string::npos) << md;
+  EXPECT_NE(md.find("`exact-mtsp` is left out"), std::string::npos) << md;
+  EXPECT_EQ(read(out / "dan.svg").rfind("<svg", 0), 0u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BenchCommand, DanCountsInstancesNotRepetitions) {
+  const auto out = test::scratch_dir("bench-dan-bad");
+  const std::string to = " --quiet --out " + out.string();
+  expect_bad_input("bench dan --repetitions 5" + to, "--instances, not --repetitions");
+  expect_bad_input("bench dan --instances 501" + to, "--instances must be 1..500 (DAN's test set), got 501");
+  expect_bad_input("bench dan --instances -1" + to, "got -1");
+  expect_bad_input("bench generalisation --instances 5" + to, "--instances is for the dan suite");
+  expect_bad_input("bench dan --quick --agent no-such-model" + to, "no-such-model");
+  EXPECT_FALSE(std::filesystem::exists(out / "dan.csv"));
+}
+
 TEST(BenchCommand, BadInputIsExitCode2WithTheReason) {
   const auto out = test::scratch_dir("bench-bad");
-  auto r = test::run_cli("bench nosuch --quiet --out " + out.string());
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown suite 'nosuch'"), std::string::npos) << r.err;
-  r = test::run_cli("bench paper --quick --quiet --tsplib " + (out / "missing").string() + " --out " + out.string());
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("kroA100.tsp not found"), std::string::npos) << r.err;
-  r = test::run_cli("bench paper --refine 0 --quiet --out " + out.string());
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("search budget '0'"), std::string::npos) << r.err;
+  expect_bad_input("bench nosuch --quiet --out " + out.string(), "unknown suite 'nosuch'");
+  expect_bad_input("bench paper --quick --quiet --tsplib " + (out / "missing").string() + " --out " + out.string(),
+                   "kroA100.tsp not found");
+  expect_bad_input("bench paper --refine 0 --quiet --out " + out.string(), "search budget '0'");
   EXPECT_FALSE(std::filesystem::exists(out / "paper.csv"));
 }
 
