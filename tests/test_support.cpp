@@ -19,10 +19,8 @@ std::filesystem::path tsplib_file(const std::string& file) {
   return std::filesystem::exists(path) ? path : std::filesystem::path{};
 }
 
-std::filesystem::path source_file(const std::string& relative) {
-  // Not __FILE__: ccache with a base_dir compiles with relative paths.
-  return std::filesystem::path(MRTA_SOURCE_DIR) / relative;
-}
+// An absolute path from CMake: __FILE__ is relative when ccache's base_dir rewrites the compile line.
+std::filesystem::path source_file(const std::string& relative) { return std::filesystem::path(MRTA_SOURCE_DIR) / relative; }
 
 std::filesystem::path scratch_dir(const std::string& tag) {
   auto dir = std::filesystem::temp_directory_path() / ("mrta-test-" + std::to_string(::getpid()) + "-" + tag);
