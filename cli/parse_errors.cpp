@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <regex>
 
 namespace mrta::cli {
 
@@ -65,23 +64,28 @@ std::string suggestion(std::string_view typed, const std::vector<std::string>& n
 // full for "no bound": "--samples: Value -1 not in range 0.000000 to 1797...".
 // Said plainly: "--samples: -1 is below 0".
 std::string plain_range(const std::string& text) {
-  static const std::regex range(R"(Value (\S+) not in range (\S+) to (\S+))");
-  std::smatch m;
-  if (!std::regex_search(text, m, range)) return text;
-  double value = 0, lo = 0, hi = 0;
+  const auto value_at = text.find("Value "), range_at = text.find(" not in range ");
+  if (value_at == std::string::npos || range_at == std::string::npos || range_at < value_at) return text;
+  const auto to_at = text.find(" to ", range_at);
+  if (to_at == std::string::npos) return text;
+  const std::string value = text.substr(value_at + 6, range_at - value_at - 6);
+  const std::string lo_text = text.substr(range_at + 14, to_at - range_at - 14);
+  const auto hi_end = text.find(' ', to_at + 4);
+  const std::string hi_text = text.substr(to_at + 4, hi_end == std::string::npos ? std::string::npos : hi_end - to_at - 4);
+  double v = 0, lo = 0, hi = 0;
   try {
-    value = std::stod(m[1].str()), lo = std::stod(m[2].str()), hi = std::stod(m[3].str());
+    v = std::stod(value), lo = std::stod(lo_text), hi = std::stod(hi_text);
   } catch (const std::exception&) {
     return text;  // not numbers after all: CLI11's words
   }
   std::string plain;
   if (hi < 1e300)
-    plain = fmt::format("{} is outside {:g} to {:g}", m[1].str(), lo, hi);
-  else if (value < lo)
-    plain = fmt::format("{} is below {:g}", m[1].str(), lo);
+    plain = fmt::format("{} is outside {:g} to {:g}", value, lo, hi);
+  else if (v < lo)
+    plain = fmt::format("{} is below {:g}", value, lo);
   else  // PositiveNumber's lower bound is the smallest double, printed as 0.000000
-    plain = fmt::format("{} is not above {:g}", m[1].str(), lo);
-  return m.prefix().str() + plain + m.suffix().str();
+    plain = fmt::format("{} is not above {:g}", value, lo);
+  return text.substr(0, value_at) + plain + (hi_end == std::string::npos ? "" : text.substr(hi_end));
 }
 
 // CLI11's own sentence, starting in lower case as the rest of an mrta message does.

@@ -6,7 +6,6 @@
 
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "test_support.hpp"
@@ -20,6 +19,17 @@ namespace fs = std::filesystem;
 // environment plan tours through the planner contract.
 const std::set<std::string> allowed_exceptions = {"env/routing.hpp -> solvers/planner.hpp",
                                                   "env/task_allocation_env.hpp -> solvers/planner.hpp"};
+
+// The path of an `#include "..."` line, or "" for any other line.
+std::string quoted_include(const std::string& line) {
+  const auto hash = line.find_first_not_of(" \t");
+  if (hash == std::string::npos || line[hash] != '#') return "";
+  const auto word = line.find_first_not_of(" \t", hash + 1);
+  if (word == std::string::npos || line.compare(word, 7, "include") != 0) return "";
+  const auto open = line.find('"', word + 7), close = line.find('"', open + 1);
+  if (open == std::string::npos || close == std::string::npos) return "";
+  return line.substr(open + 1, close - open - 1);
+}
 
 std::string module_of(const std::string& path) {
   if (path.starts_with("benchmarks/suite/")) return "benchmarks";
@@ -37,7 +47,6 @@ TEST(Layering, EveryModuleIncludesOnlyItselfAndTheModulesBelowIt) {
       {"benchmarks", {"benchmarks", "learners", "agents", "solvers", "plots", "env"}},
   };
   const fs::path root = test::source_file("");
-  const std::regex include_line(R"(^\s*#\s*include\s+"([a-z_]+)/([^"]+)\")");
   int files = 0;
   for (const auto& [module, allowed] : may_include) {
     const fs::path folder = root / (module == "benchmarks" ? "benchmarks/suite" : module);
@@ -48,10 +57,10 @@ TEST(Layering, EveryModuleIncludesOnlyItselfAndTheModulesBelowIt) {
       ++files;
       const std::string file = fs::relative(entry.path(), root).generic_string();
       std::ifstream in(entry.path());
-      std::smatch m;
       for (std::string line; std::getline(in, line);)
-        if (std::regex_search(line, m, include_line) && fs::is_directory(root / m[1].str())) {
-          const std::string target = m[1].str() + "/" + m[2].str();
+        if (const std::string target = quoted_include(line);
+            !target.empty() && target.find('/') != std::string::npos &&
+            fs::is_directory(root / target.substr(0, target.find('/')))) {
           EXPECT_TRUE(allowed.contains(module_of(target)) || allowed_exceptions.contains(file + " -> " + target))
               << file << " includes " << target << ", above " << module;
         }
