@@ -9,9 +9,9 @@
 
 namespace mrta::rollout {
 
-Robot::Robot(b2World& world, const Fleet& fleet, int index, const RobotReport& asked)
-    : fleet_(&fleet), index_(index), legs_(asked.legs), seen_(asked.planned.size(), 0) {
-  const Pose& s = fleet.scenario->starts[static_cast<std::size_t>(index)];
+Robot::Robot(b2World& world, const DriveContext& context, int index, const RobotReport& asked)
+    : context_(&context), index_(index), legs_(asked.legs), seen_(asked.planned.size(), 0) {
+  const Pose& s = context.scenario->starts[static_cast<std::size_t>(index)];
   b2BodyDef bd;
   bd.type = b2_dynamicBody;
   bd.position.Set(static_cast<float>(s.x), static_cast<float>(s.y));
@@ -19,7 +19,7 @@ Robot::Robot(b2World& world, const Fleet& fleet, int index, const RobotReport& a
   bd.userData.pointer = robot_base + static_cast<std::uintptr_t>(index);
   body_ = world.CreateBody(&bd);
   b2CircleShape shape;
-  shape.m_radius = static_cast<float>(fleet.scenario->robot.radius);
+  shape.m_radius = static_cast<float>(context.scenario->robot.radius);
   b2FixtureDef fd;
   fd.shape = &shape;
   fd.density = 1.0f;
@@ -52,8 +52,8 @@ void Robot::abandon_remaining(double clock, std::vector<Stop>& stops) {
 }
 
 bool Robot::advance_legs(double clock, const Pose& p, RobotReport& out, std::vector<Stop>& stops) {
-  const RolloutDef& def = *fleet_->def;
-  const RobotModel& model = fleet_->scenario->robot;
+  const RolloutDef& def = *context_->def;
+  const RobotModel& model = context_->scenario->robot;
   const double control_dt = def.time_step * def.control_every;
   // Legs end or start here until the robot has something to drive.
   for (;;) {
@@ -66,7 +66,7 @@ bool Robot::advance_legs(double clock, const Pose& p, RobotReport& out, std::vec
         v_ = omega_ = 0.0;
         return false;
       }
-      auto path = fleet_->grid->path({p.x, p.y}, legs_[leg_].target);
+      auto path = context_->grid->path({p.x, p.y}, legs_[leg_].target);
       if (!path) {
         give_up(clock, "no path on the grid", stops);
         continue;
@@ -88,7 +88,7 @@ bool Robot::advance_legs(double clock, const Pose& p, RobotReport& out, std::vec
       if (std::abs(err) <= def.heading_tolerance && std::abs(omega_) <= model.max_angular_accel * control_dt) {
         // The shared depot is one pose: a robot home there leaves the floor, or
         // the first one back would keep every other from closing its loop.
-        if (leg.kind == LegKind::close && fleet_->shared_depot) body_->SetEnabled(false);
+        if (leg.kind == LegKind::close && context_->shared_depot) body_->SetEnabled(false);
         ++leg_;
         mode_ = Mode::plan_leg;
         continue;
@@ -100,7 +100,7 @@ bool Robot::advance_legs(double clock, const Pose& p, RobotReport& out, std::vec
 
 void Robot::turn_in_place(const Pose& p, double dt) {
   // Stop, then the fastest rotation that can still brake on the heading.
-  const RobotModel& model = fleet_->scenario->robot;
+  const RobotModel& model = context_->scenario->robot;
   const Leg& leg = legs_[leg_];
   const double err = leg.heading ? wrap_angle(*leg.heading - p.yaw) : 0.0;
   const double brake = std::sqrt(2.0 * model.max_angular_accel * std::abs(err));
@@ -111,7 +111,7 @@ void Robot::turn_in_place(const Pose& p, double dt) {
 }
 
 bool Robot::drive(double clock, const Pose& p, const std::vector<Robot>& fleet, std::vector<Stop>& stops) {
-  const RolloutDef& def = *fleet_->def;
+  const RolloutDef& def = *context_->def;
   const Leg& leg = legs_[leg_];
   const double distance = std::hypot(leg.target.x - p.x, leg.target.y - p.y);
   if (distance < best_distance_ - 0.05) {
@@ -124,7 +124,7 @@ bool Robot::drive(double clock, const Pose& p, const std::vector<Robot>& fleet, 
     body_->SetAngularVelocity(0);
     return false;
   }
-  LocalProblem problem{fleet_->scenario, def.horizon, p, carrot(path_, segment_, {p.x, p.y}, def.lookahead), {}};
+  LocalProblem problem{context_->scenario, def.horizon, p, carrot(path_, segment_, {p.x, p.y}, def.lookahead), {}};
   // Deadlock breaking: a robot that has made no progress for yield_time
   // stops giving way to robots of higher index (they still avoid it).
   const bool assertive = clock - best_time_ > def.yield_time;
@@ -140,7 +140,7 @@ void Robot::control(double clock, const std::vector<Robot>& fleet, RobotReport& 
   const Pose p = pose();
   if (!advance_legs(clock, p, out, stops)) return;
   if (mode_ == Mode::turn)
-    turn_in_place(p, fleet_->def->time_step * fleet_->def->control_every);
+    turn_in_place(p, context_->def->time_step * context_->def->control_every);
   else if (!drive(clock, p, fleet, stops))
     return;
   trace.push_back({clock, index_, p.x, p.y, p.yaw, v_, omega_});
@@ -154,11 +154,11 @@ void Robot::apply_command() {
 }
 
 void Robot::observe_visits(RobotReport& out) {
-  const RolloutDef& def = *fleet_->def;
+  const RolloutDef& def = *context_->def;
   const Pose p = pose();
   for (std::size_t i = 0; i < out.planned.size(); ++i) {
     if (seen_[i]) continue;
-    const Waypoint& w = fleet_->scenario->waypoints[static_cast<std::size_t>(out.planned[i])];
+    const Waypoint& w = context_->scenario->waypoints[static_cast<std::size_t>(out.planned[i])];
     if (std::hypot(w.x - p.x, w.y - p.y) > def.position_tolerance) continue;
     if (w.heading && std::abs(wrap_angle(*w.heading - p.yaw)) > def.heading_tolerance) continue;
     seen_[i] = 1;

@@ -26,7 +26,7 @@ inline constexpr std::uintptr_t obstacle_base = 1000;
 inline constexpr std::uintptr_t robot_base = 1000000;
 
 // What every robot of one rollout shares.
-struct Fleet {
+struct DriveContext {
   const Scenario* scenario = nullptr;
   const RolloutDef* def = nullptr;
   const OccupancyGrid* grid = nullptr;
@@ -37,7 +37,7 @@ class Robot {
  public:
   // Creates robot `index`'s body at its start pose in `world`; it will drive
   // `asked.legs` and watch for visits of `asked.planned`.
-  Robot(b2World& world, const Fleet& fleet, int index, const RobotReport& asked);
+  Robot(b2World& world, const DriveContext& context, int index, const RobotReport& asked);
 
   int index() const { return index_; }
   Pose pose() const;
@@ -69,7 +69,7 @@ class Robot {
   // false: the leg was abandoned as stuck (no command this step).
   bool drive(double clock, const Pose& p, const std::vector<Robot>& fleet, std::vector<Stop>& stops);
 
-  const Fleet* fleet_;
+  const DriveContext* context_;
   int index_;
   b2Body* body_ = nullptr;
   std::vector<Leg> legs_;

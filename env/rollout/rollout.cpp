@@ -128,12 +128,12 @@ Report run_rollout(const Scenario& scenario, const RolloutPlan& plan, const Roll
   recorder.clock = &clock;
   world.SetContactListener(&recorder);
   build_map(world, scenario);
-  const Fleet fleet{&scenario, &def, &grid, plan.depot == DepotKind::shared};
+  const DriveContext context{&scenario, &def, &grid, plan.depot == DepotKind::shared};
   std::vector<Robot> state;
   state.reserve(static_cast<std::size_t>(robots));
   for (int k = 0; k < robots; ++k) {
     RobotReport& out = report.robots[static_cast<std::size_t>(k)];
-    state.emplace_back(world, fleet, k, out);
+    state.emplace_back(world, context, k, out);
     out.trajectory.push_back({scenario.starts[static_cast<std::size_t>(k)].x, scenario.starts[static_cast<std::size_t>(k)].y});
   }
 
