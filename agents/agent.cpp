@@ -21,7 +21,35 @@ bool consistent(const Batch& b) {
 Agent::Agent(std::string name, AgentDims dims, AgentOptions options)
     : name_(std::move(name)), dims_(dims), options_(std::move(options)) {}
 
+WaypointLayout Agent::waypoint_layout() const {
+  const auto it = options_.find("features");
+  return it == options_.end() ? WaypointLayout::xy : parse_waypoint_layout(it->second);
+}
+
 const Batch& Agent::forward(const Batch& obs) {
+  if (any_robots())
+    throw Error("agent '" + name_ + "' takes any number of robots: give it robot tokens (M, K, G) to say how many");
+  // No tokens: an empty (M, K, 0) batch only carries K.
+  if (robots_.m != obs.m || robots_.n != dims_.robots || robots_.c != 0) robots_ = Batch(obs.m, dims_.robots, 0);
+  return forward_checked(obs);
+}
+
+const Batch& Agent::forward(const Batch& obs, const Batch& robots) {
+  if (!consistent(robots) || robots.m != obs.m)
+    throw Error("agent '" + name_ + "': robot tokens of shape " + shape(robots) + " for an observation of shape " +
+                shape(obs));
+  if (!any_robots() && robots.n != dims_.robots)
+    throw Error("agent '" + name_ + "' allocates to " + std::to_string(dims_.robots) + " robots, the problem has " +
+                std::to_string(robots.n));
+  if (robots.n < 1) throw Error("agent '" + name_ + "': robot tokens for no robot");
+  if (dims_.robot_features > 0 && robots.c != dims_.robot_features)
+    throw Error("agent '" + name_ + "': robot tokens have " + std::to_string(robots.c) +
+                " features, this agent reads " + std::to_string(dims_.robot_features));
+  robots_ = robots;  // same shape as last time: copies into the existing storage
+  return forward_checked(obs);
+}
+
+const Batch& Agent::forward_checked(const Batch& obs) {
   if (!consistent(obs))
     throw Error("agent '" + name_ + "': observation of shape " + shape(obs) + " holds a " +
                 std::to_string(obs.data.rows()) + "×" + std::to_string(obs.data.cols()) + " matrix");
@@ -29,7 +57,8 @@ const Batch& Agent::forward(const Batch& obs) {
     throw Error("agent '" + name_ + "': observation has " + std::to_string(obs.c) +
                 " features per waypoint, this agent takes " + std::to_string(dims_.features));
   input_ = obs;  // same shape as last time: copies into the existing storage
-  if (logits_.m != obs.m || logits_.n != obs.n || logits_.c != dims_.robots) logits_ = Batch(obs.m, obs.n, dims_.robots);
+  const int k = robots_.n;
+  if (logits_.m != obs.m || logits_.n != obs.n || logits_.c != k) logits_ = Batch(obs.m, obs.n, k);
   forward_impl(input_, logits_);
   has_forward_ = true;
   return logits_;

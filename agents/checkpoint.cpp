@@ -8,6 +8,8 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -33,7 +35,18 @@ struct Header {
   AgentDims dims;
   AgentOptions options;
   std::vector<ParamShape> params;
+  // Absent in checkpoints from before feature layouts: those read x, y and no robot tokens.
+  std::optional<std::vector<std::string>> waypoint_features, robot_features;
+  std::optional<TrainedFor> trained;
 };
+
+std::vector<std::string> names_of(std::span<const std::string_view> names) { return {names.begin(), names.end()}; }
+
+// The feature names an agent reads, as its checkpoint records them.
+std::vector<std::string> waypoint_names(const Agent& agent) { return names_of(feature_names(agent.waypoint_layout())); }
+std::vector<std::string> robot_names(const Agent& agent) {
+  return agent.dims().robot_features > 0 ? names_of(robot_feature_names()) : std::vector<std::string>{};
+}
 
 void put_le(std::string& out, std::uint64_t value, int bytes) {
   for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
@@ -86,6 +99,12 @@ class CheckpointReader {
   void load_into(Agent& agent) {
     if (header_.agent != agent.name())
       fail("checkpoint holds agent '" + header_.agent + "', not '" + agent.name() + "'");
+    if (header_.waypoint_features && *header_.waypoint_features != waypoint_names(agent))
+      fail("checkpoint reads waypoint features [" + join(*header_.waypoint_features) + "], this agent [" +
+           join(waypoint_names(agent)) + "]");
+    if (header_.robot_features && *header_.robot_features != robot_names(agent))
+      fail("checkpoint reads robot features [" + join(*header_.robot_features) + "], this agent [" +
+           join(robot_names(agent)) + "]");
     if (header_.dims.features != agent.dims().features || header_.dims.robots != agent.dims().robots)
       fail("checkpoint is for features=" + std::to_string(header_.dims.features) +
            ", robots=" + std::to_string(header_.dims.robots) + "; this agent has features=" +
@@ -127,6 +146,12 @@ class CheckpointReader {
   }
 
  private:
+  static std::string join(const std::vector<std::string>& names) {
+    std::string text;
+    for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+    return text;
+  }
+
   static std::string dims(Eigen::Index rows, Eigen::Index cols) {
     return std::to_string(rows) + "×" + std::to_string(cols);
   }
@@ -145,6 +170,9 @@ class CheckpointReader {
       for (const auto& p : j.at("parameters"))
         header_.params.push_back({p.at("name").get<std::string>(), p.at("rows").get<Eigen::Index>(),
                                   p.at("cols").get<Eigen::Index>()});
+      if (j.contains("waypoint_features")) header_.waypoint_features = j["waypoint_features"].get<std::vector<std::string>>();
+      if (j.contains("robot_features")) header_.robot_features = j["robot_features"].get<std::vector<std::string>>();
+      if (j.contains("trained")) header_.trained = trained_for_from_json(j["trained"], path_.string());
     } catch (const nlohmann::json::exception& e) {
       fail(std::string("bad checkpoint header: ") + e.what());
     }
@@ -160,8 +188,14 @@ class CheckpointReader {
 }  // namespace
 
 void Agent::save(const std::filesystem::path& path) const {
-  nlohmann::json header = {{"agent", name_}, {"features", dims_.features}, {"robots", dims_.robots},
-                           {"options", options_}, {"parameters", nlohmann::json::array()}};
+  nlohmann::json header = {{"agent", name_},
+                           {"features", dims_.features},
+                           {"robots", dims_.robots},
+                           {"options", options_},
+                           {"waypoint_features", waypoint_names(*this)},
+                           {"robot_features", robot_names(*this)},
+                           {"parameters", nlohmann::json::array()}};
+  if (trained_for_) header["trained"] = to_json(*trained_for_);
   for (const ParamRef& p : params_)
     header["parameters"].push_back({{"name", p.name}, {"rows", p.value->rows()}, {"cols", p.value->cols()}});
   const std::string text = header.dump();
@@ -187,6 +221,7 @@ std::unique_ptr<Agent> load_agent(const std::filesystem::path& path) {
     reader.fail(e.what());
   }
   reader.load_into(*agent);
+  agent->set_trained_for(reader.header().trained);
   return agent;
 }
 

@@ -11,6 +11,7 @@ namespace mrta {
 namespace {
 
 constexpr OptionSpec mlp_options[] = {
+    features_option,
     {"hidden", "128", "units per hidden layer, 1..4096 (paper: 128)"},
     {"layers", "1", "hidden layers, 1..16 (paper: 1; ablation: 3)"},
 };

@@ -8,6 +8,7 @@ namespace mrta {
 namespace {
 
 constexpr OptionSpec moe_options[] = {
+    features_option,
     {"experts", "3", "number of experts n_h, 1..64 (paper: 3)"},
     {"hidden", "128", "units per hidden layer of each expert, 1..4096 (paper: 128)"},
     {"expert_layers", "2", "hidden layers per expert, 1..16 (paper: a 3-layer MLP = 2 hidden layers + output)"},

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "env/error.hpp"
+#include "env/features.hpp"
 
 namespace mrta {
 
@@ -14,7 +15,8 @@ namespace mrta {
   X(linear_agent)      \
   X(mlp_agent)         \
   X(moe_agent)         \
-  X(attention_agent)
+  X(attention_agent)   \
+  X(fleet_agent)
 
 #define MRTA_DECLARE_AGENT(spec) extern const AgentSpec spec;
 MRTA_AGENTS(MRTA_DECLARE_AGENT)
@@ -43,12 +45,19 @@ std::vector<std::string> agent_names() {
 std::unique_ptr<Agent> make_agent(std::string_view name, const AgentDims& dims, const AgentOptions& options,
                                   std::uint64_t seed) {
   const AgentSpec& spec = agent_spec(name);
+  const AgentOptions resolved = resolve_options(spec.name, spec.options, options);
+  AgentDims actual = dims;
+  if (const auto it = resolved.find(std::string(features_option.key)); it != resolved.end())
+    actual.features = feature_count(parse_waypoint_layout(it->second));
+  if (spec.any_robots) actual.robots = 0;
+  actual.robot_features = spec.robot_tokens ? robot_feature_count() : 0;
   // Bounded above too, so a mistyped (or crafted checkpoint) size cannot exhaust memory.
-  if (dims.features < 1 || dims.features > max_features || dims.robots < 1 || dims.robots > max_robots)
+  if (actual.features < 1 || actual.features > max_features ||
+      (!spec.any_robots && (actual.robots < 1 || actual.robots > max_robots)))
     throw Error("agent '" + std::string(name) + "': needs features in [1, " + std::to_string(max_features) +
                 "] and robots in [1, " + std::to_string(max_robots) + "], got features=" +
-                std::to_string(dims.features) + ", robots=" + std::to_string(dims.robots));
-  return spec.make(dims, resolve_options(spec.name, spec.options, options), seed);
+                std::to_string(actual.features) + ", robots=" + std::to_string(actual.robots));
+  return spec.make(actual, resolved, seed);
 }
 
 }  // namespace mrta

@@ -21,7 +21,13 @@ struct AgentSpec {
   // Builds the agent from checked dims and resolved options (every key present).
   // Every random choice is drawn from `seed`.
   std::unique_ptr<Agent> (*make)(const AgentDims& dims, const AgentOptions& options, std::uint64_t seed);
+  bool any_robots = false;    // takes any K at call time, from its robot tokens (dims.robots = 0)
+  bool robot_tokens = false;  // reads robot tokens (dims.robot_features = robot_feature_count())
 };
+
+// The option every agent that can read either waypoint layout declares (env/features.hpp).
+inline constexpr OptionSpec features_option{
+    "features", "xy", "waypoint features: xy (x, y) or relative (also offset, distance, direction from the depot or dock)"};
 
 // The `make` of a spec for an agent class constructed as A(dims, options, seed).
 template <class A>
@@ -32,7 +38,9 @@ std::unique_ptr<Agent> construct_agent(const AgentDims& dims, const AgentOptions
 inline constexpr int max_features = 1024, max_robots = 1024;
 
 // The agent `name` with dims (1 <= F <= max_features, 1 <= K <= max_robots) and options (missing keys take their
-// defaults), its weights drawn from `seed`: same arguments, same agent.
+// defaults), its weights drawn from `seed`: same arguments, same agent. The spec overrides part of dims:
+// F is the width of the `features` option's layout when the agent has that option, K is 0 for an
+// any_robots agent, G is robot_feature_count() for an agent that reads robot tokens (else 0).
 // Unknown name: mrta::Error listing the known ones; bad dims or options: mrta::Error naming them.
 std::unique_ptr<Agent> make_agent(std::string_view name, const AgentDims& dims, const AgentOptions& options = {},
                                   std::uint64_t seed = 0);

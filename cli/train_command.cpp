@@ -1,9 +1,15 @@
-// `mrta train --agent NAME [--agent-option k=v ...] --waypoints N --robots K --steps S
-//   --batch 32 --lr --lambda --objective sum|max --min-per-robot --seed --out DIR [--resume]
-//   [--scenario FILE [--distance euclidean|grid] [--site-spacing M] [--grid-resolution M] [--from-starts]]`
+// `mrta train --agent NAME [--agent-option k=v ...] --waypoints N|MIN:MAX --robots K|MIN:MAX --steps S
+//   --batch 32 --lr --lr-schedule constant|cosine --lambda --entropy --baseline batch|instance
+//   [--samples-per-instance S] [--scale-advantage] --objective sum|max --min-per-robot --open
+//   --depot none|first --starts none|random --distribution uniform|clustered|mixed --seed --out DIR [--resume]
+//   [--scenario FILE [--distance euclidean|grid] [--site-spacing M] [--grid-resolution M] [--from-starts]]
+//   [--config FILE]`
+// A run folder records its flags as config.toml, which --config reads back.
 #include <fmt/format.h>
 
+#include <charconv>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "agents/options.hpp"
 #include "cli/commands.hpp"
@@ -14,41 +20,177 @@
 namespace mrta::cli {
 
 namespace {
+
 struct TrainArgs {
   TrainDef def;
   std::vector<std::string> agent_options;
+  std::string waypoints = std::to_string(TrainDef{}.waypoints);
+  std::string robots = std::to_string(TrainDef{}.problem.robots);
   std::string objective = "sum";
+  std::string depot = "none";
+  std::string starts = "none";
+  std::string distribution = "uniform";
+  std::string baseline = "batch";
   std::string out;
   bool resume = false;
   bool quiet = false;
 };
+
+// "K" or "MIN:MAX" into min and max (max 0 for a single value).
+void parse_range(const std::string& flag, const std::string& text, int& min, int& max) {
+  auto number = [&](std::string_view part) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || error != std::errc() || end != part.data() + part.size() || value < 1)
+      throw Error(flag + " " + text.substr(0, 40) + ": expected a positive integer or MIN:MAX");
+    return value;
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) {
+    min = number(text);
+    max = 0;
+    return;
+  }
+  min = number(std::string_view(text).substr(0, colon));
+  max = number(std::string_view(text).substr(colon + 1));
+  if (max < min) throw Error(flag + " " + text + ": MIN is larger than MAX");
+  if (max == min) max = 0;
+}
+
+TrainDef def_from_flags(const TrainArgs& args) {
+  TrainDef def = args.def;
+  parse_range("--waypoints", args.waypoints, def.waypoints, def.waypoints_max);
+  parse_range("--robots", args.robots, def.problem.robots, def.robots_max);
+  def.problem.objective = parse_objective(args.objective);
+  def.depot = parse_train_depot(args.depot);
+  def.starts = parse_train_starts(args.starts);
+  def.distribution = parse_distribution(args.distribution);
+  def.reward.baseline = parse_baseline(args.baseline);
+  // The run folder may be resumed from anywhere.
+  if (!def.scenario.empty()) def.scenario = std::filesystem::absolute(def.scenario).string();
+  for (const auto& option : args.agent_options)
+    for (const auto& [key, value] : parse_agent_options(option)) def.agent_options[key] = value;
+  return def;
+}
+
+// The config.json keys each flag sets: a resumed run may not be given another value for any of them.
+struct FlagKeys {
+  const char* flag;
+  std::vector<const char*> keys;
+};
+const std::vector<FlagKeys>& recorded_flags() {
+  static const std::vector<FlagKeys> table = {
+      {"--agent", {"agent"}},
+      {"--waypoints", {"waypoints", "waypoints_max"}},
+      {"--robots", {"robots", "robots_max"}},
+      {"--batch", {"batch"}},
+      {"--lr", {"lr"}},
+      {"--lr-schedule", {"lr_schedule"}},
+      {"--clip", {"clip_norm"}},
+      {"--lambda", {"lambda"}},
+      {"--penalty", {"penalty"}},
+      {"--mincut-loss", {"mincut_as_loss"}},
+      {"--entropy", {"entropy"}},
+      {"--baseline", {"baseline"}},
+      {"--samples-per-instance", {"samples_per_instance"}},
+      {"--scale-advantage", {"scale_advantage"}},
+      {"--objective", {"objective"}},
+      {"--min-per-robot", {"min_per_robot"}},
+      {"--open", {"open"}},
+      {"--depot", {"depot"}},
+      {"--starts", {"starts"}},
+      {"--distribution", {"distribution"}},
+      {"--planner", {"planner"}},
+      {"--kappa", {"kappa"}},
+      {"--seed", {"seed"}},
+      {"--validate-every", {"validate_every"}},
+      {"--validation-size", {"validation_size"}},
+      {"--checkpoint-every", {"checkpoint_every"}},
+      {"--scenario", {"scenario"}},
+      {"--distance", {"distance"}},
+      {"--site-spacing", {"site_spacing"}},
+      {"--grid-resolution", {"grid_resolution"}},
+      {"--from-starts", {"from_starts"}},
+  };
+  return table;
+}
+
+// On --resume: every flag given on the command line must agree with the run's recorded settings.
+void check_resume_flags(const CLI::App& cmd, const TrainArgs& args, const TrainDef& saved, const std::string& config) {
+  const TrainDef given = def_from_flags(args);
+  const auto mine = nlohmann::json::parse(train_def_json(given)), theirs = nlohmann::json::parse(train_def_json(saved));
+  auto refuse = [&](const std::string& flag, const std::string& value, const std::string& recorded) {
+    throw Error(fmt::format("{} {}: the run in {} was trained with {}; a resumed run keeps its settings (only --steps "
+                            "and --threads may change)",
+                            flag, value, args.out, recorded.empty() ? config : recorded));
+  };
+  for (const auto& [flag, keys] : recorded_flags()) {
+    if (cmd.count(flag) == 0) continue;
+    for (const char* key : keys)
+      if (mine.at(key) != theirs.at(key)) {
+        std::string recorded;
+        for (const char* k : keys) recorded += (recorded.empty() ? "" : ", ") + std::string(k) + " " + theirs.at(k).dump();
+        refuse(flag, cmd.get_option(flag)->as<std::string>(), recorded);
+      }
+  }
+  for (const auto& [key, value] : given.agent_options) {
+    const auto it = saved.agent_options.find(key);
+    if (it == saved.agent_options.end() || it->second != value)
+      refuse("--agent-option", key + "=" + value,
+             "agent option " + key + (it == saved.agent_options.end() ? " at its default" : "=" + it->second));
+  }
+}
+
 }  // namespace
 
 void add_train(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   TrainDef& d = args->def;
-  auto* cmd = app.add_subcommand("train", "Train an allocation agent with REINFORCE on seeded uniform instances, or on one map");
+  auto* cmd = app.add_subcommand("train", "Train an allocation agent with REINFORCE on seeded instances, or on one map");
+  cmd->set_config("--config", "", "Read flags from this TOML file (a run folder's config.toml repeats its run); "
+                                  "flags on the command line override it");
   cmd->add_option("--agent", d.agent, "Agent to train (see `mrta agents`)")->capture_default_str();
   cmd->add_option("--agent-option", args->agent_options, "Agent option key=value (repeatable), e.g. hidden=64");
-  cmd->add_option("--waypoints,-n", d.waypoints, "Waypoints N per training instance")->capture_default_str();
-  cmd->add_option("--robots,-k", d.problem.robots, "Robots K")->capture_default_str();
+  cmd->add_option("--waypoints,-n", args->waypoints, "Waypoints N per training instance, or MIN:MAX drawn per step")
+      ->capture_default_str();
+  cmd->add_option("--robots,-k", args->robots, "Robots K, or MIN:MAX drawn per step (an agent that takes any K)")
+      ->capture_default_str();
   cmd->add_option("--steps", d.steps, "Policy updates (on --resume: the new total)")->capture_default_str();
   cmd->add_option("--batch", d.batch, "Instances per update (M)")->capture_default_str();
   cmd->add_option("--lr", d.adam.lr, "Adam learning rate")->capture_default_str();
+  cmd->add_option("--lr-schedule", d.lr_schedule, "constant, or cosine (decays to 0 at --steps)")->capture_default_str();
   cmd->add_option("--clip", d.adam.clip_norm, "Gradient-norm clip, <= 0 for none")->capture_default_str();
   cmd->add_option("--lambda", d.reward.lambda, "Weight λ of the MinCut term, in [0, 1]")->capture_default_str();
   cmd->add_option("--penalty", d.reward.penalty, "R0 of a degenerate allocation (unit-square units)")
       ->capture_default_str();
   cmd->add_flag("--mincut-loss", d.reward.mincut_as_loss,
                 "Train λ·Rc as a differentiable loss through the probabilities instead of as a reward");
+  cmd->add_option("--entropy", d.entropy, "Entropy bonus β: the loss subtracts β·mean per-waypoint entropy")
+      ->capture_default_str();
+  cmd->add_option("--baseline", args->baseline,
+                  "batch (the paper's z-score over the batch) or instance (each sample against the mean of its "
+                  "instance's samples, POMO's shared baseline)")
+      ->capture_default_str();
+  cmd->add_option("--samples-per-instance", d.samples_per_instance, "Allocations S sampled from each instance per step")
+      ->capture_default_str();
+  cmd->add_flag("--scale-advantage", d.reward.scale_advantage,
+                "With --baseline instance: divide each advantage by the spread of its instance's samples");
   cmd->add_option("--objective", args->objective, "sum (total length) or max (makespan)")->capture_default_str();
   cmd->add_option("--min-per-robot", d.problem.min_per_robot, "Fewer waypoints on a robot is degenerate")
+      ->capture_default_str();
+  cmd->add_flag("--open", d.problem.open, "Tours end at their last waypoint instead of returning");
+  cmd->add_option("--depot", args->depot, "none (free depots, the paper's) or first (waypoint 0 is the shared depot)")
+      ->capture_default_str();
+  cmd->add_option("--starts", args->starts, "none, or random: K docks uniform per instance, tours leave from and return to them")
+      ->capture_default_str();
+  cmd->add_option("--distribution", args->distribution,
+                  "Instances for training and validation: uniform, clustered (2-8 Gaussian blobs) or mixed (half each)")
       ->capture_default_str();
   cmd->add_option("--planner", d.planner, "TSP planner of the environment")->capture_default_str();
   cmd->add_option("--kappa", d.kappa, "κ of the κ-NN graph behind Rc")->capture_default_str();
   cmd->add_option("--seed", d.seed, "Seeds weights, instances and samples")->capture_default_str();
   cmd->add_option("--validate-every", d.validate_every, "Steps between validations")->capture_default_str();
-  cmd->add_option("--validation-size", d.validation_size, "Instances in the fixed validation set")
+  cmd->add_option("--validation-size", d.validation_size, "Instances per validation cell (distribution × K × N)")
       ->capture_default_str();
   cmd->add_option("--checkpoint-every", d.checkpoint_every, "Steps between checkpoints")->capture_default_str();
   cmd->add_option("--threads", d.threads, "Planning threads, 0 = all cores (results do not depend on it)")
@@ -68,24 +210,22 @@ void add_train(CLI::App& app) {
   cmd->add_flag("--from-starts", d.from_starts,
                 "With --scenario: tours leave from and return to the robots' docks (one robot per dock)")
       ->needs(scenario);
-  cmd->add_option("--out", args->out, "Run folder: config.json, metrics.csv, curve.svg, checkpoints/")->required();
+  cmd->add_option("--out", args->out, "Run folder: config.json, config.toml, metrics.csv, validation.csv, curve.svg, checkpoints/")
+      ->required();
   cmd->add_flag("--resume", args->resume, "Continue the run in --out from its newest checkpoint");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
 
-  cmd->callback([args] {
-    TrainDef def = args->def;
+  cmd->callback([args, cmd] {
+    TrainDef def;
     if (args->resume) {
       // A resumed run keeps its recorded settings; only the length and the threads are new.
-      const int steps = def.steps, threads = def.threads;
-      def = read_train_def(std::filesystem::path(args->out) / "config.json");
-      def.steps = steps;
-      def.threads = threads;
+      const auto config = std::filesystem::path(args->out) / "config.json";
+      def = read_train_def(config);
+      check_resume_flags(*cmd, *args, def, config.string());
+      def.steps = args->def.steps;
+      def.threads = args->def.threads;
     } else {
-      def.problem.objective = parse_objective(args->objective);
-      // The run folder may be resumed from anywhere.
-      if (!def.scenario.empty()) def.scenario = std::filesystem::absolute(def.scenario).string();
-      for (const auto& option : args->agent_options)
-        for (const auto& [key, value] : parse_agent_options(option)) def.agent_options[key] = value;
+      def = def_from_flags(*args);
     }
     Trainer trainer(def);
     if (const SitePool* sites = trainer.sites(); sites && !args->quiet)

@@ -27,25 +27,60 @@ Instance uniform_instance(int n, std::uint64_t seed) {
   return instance;
 }
 
-Instance clustered_instance(int n, std::uint64_t seed, const ClusteredDef& def) {
-  if (n < 1) throw Error("clustered instance: n must be >= 1, got " + std::to_string(n));
+namespace {
+void check(int n, const ClusteredDef& def) {
   if (def.clusters < 1) throw Error("clustered instance: clusters must be >= 1, got " + std::to_string(def.clusters));
   // Written so that NaN fails too.
   if (!(def.spread > 0.0 && std::isfinite(def.spread)))
     throw Error("clustered instance: spread must be a finite number > 0, got " + std::to_string(def.spread));
+  if (n < 0) throw Error("clustered instance: n must be >= 0, got " + std::to_string(n));
+}
+}  // namespace
 
-  Pcg64 rng(seed);
+Points clustered_points(int n, Pcg64& rng, const ClusteredDef& def) {
+  check(n, def);
   const Points centres = uniform_points(def.clusters, rng);
-  Instance instance;
-  instance.name = "clustered-n" + std::to_string(n) + "-c" + std::to_string(def.clusters) + "-s" + std::to_string(seed);
-  instance.waypoints.resize(n, 2);
+  Points points(n, 2);
   for (int i = 0; i < n; ++i) {
     const auto c = static_cast<Eigen::Index>(rng.below(static_cast<std::uint64_t>(def.clusters)));
     const double dx = def.spread * rng.normal();
     const double dy = def.spread * rng.normal();
-    instance.waypoints.row(i) << centres(c, 0) + dx, centres(c, 1) + dy;
+    points.row(i) << centres(c, 0) + dx, centres(c, 1) + dy;
   }
+  return points;
+}
+
+Instance clustered_instance(int n, std::uint64_t seed, const ClusteredDef& def) {
+  if (n < 1) throw Error("clustered instance: n must be >= 1, got " + std::to_string(n));
+  Pcg64 rng(seed);
+  Instance instance;
+  instance.name = "clustered-n" + std::to_string(n) + "-c" + std::to_string(def.clusters) + "-s" + std::to_string(seed);
+  instance.waypoints = clustered_points(n, rng, def);
   return instance;
+}
+
+Distribution parse_distribution(std::string_view name) {
+  if (name == "uniform") return Distribution::uniform;
+  if (name == "clustered") return Distribution::clustered;
+  if (name == "mixed") return Distribution::mixed;
+  throw Error("unknown distribution '" + std::string(name) + "' (known: uniform, clustered, mixed)");
+}
+
+std::string_view to_string(Distribution distribution) {
+  switch (distribution) {
+    case Distribution::uniform: return "uniform";
+    case Distribution::clustered: return "clustered";
+    case Distribution::mixed: return "mixed";
+  }
+  return "uniform";
+}
+
+Points draw_points(Distribution distribution, int n, Pcg64& rng) {
+  if (distribution == Distribution::mixed) distribution = rng.uniform() < 0.5 ? Distribution::clustered : Distribution::uniform;
+  if (distribution == Distribution::uniform) return uniform_points(n, rng);
+  // 2..8 blobs: from two tight groups to nearly uniform coverage.
+  const int clusters = 2 + static_cast<int>(rng.below(7));
+  return clustered_points(n, rng, {clusters, ClusteredDef{}.spread});
 }
 
 }  // namespace mrta

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 #include "env/instance.hpp"
 #include "env/rng.hpp"
@@ -26,5 +27,21 @@ struct ClusteredDef {
 
 // n >= 1 and a valid `def` (else mrta::Error). Name: "clustered-n<N>-c<clusters>-s<seed>".
 Instance clustered_instance(int n, std::uint64_t seed, const ClusteredDef& def = {});
+
+// The same blobs continuing `rng`'s stream (the instance's draws, without its seeding).
+Points clustered_points(int n, Pcg64& rng, const ClusteredDef& def);
+
+// Where training and validation instances come from (`mrta train --distribution`).
+enum class Distribution {
+  uniform,    // uniform_points
+  clustered,  // clustered_points with 2..8 blobs (one Pcg64::below(7) draw first) of spread 0.05
+  mixed,      // one rng.uniform() per instance: below 0.5 clustered, else uniform
+};
+Distribution parse_distribution(std::string_view name);  // "uniform" | "clustered" | "mixed"; else mrta::Error
+std::string_view to_string(Distribution distribution);
+
+// n waypoints of one instance drawn from `distribution` on `rng`'s stream.
+// For uniform, exactly uniform_points(n, rng).
+Points draw_points(Distribution distribution, int n, Pcg64& rng);
 
 }  // namespace mrta

@@ -10,43 +10,60 @@
 
 namespace mrta {
 
-TaskAllocationEnv::TaskAllocationEnv(EnvDef def) : def_(std::move(def)) {
+TaskAllocationEnv::TaskAllocationEnv(EnvDef def)
+    : def_(std::move(def)), problem_(def_.problem), waypoints_(def_.waypoints) {
   check_def();
   start_workers();
 }
 
 TaskAllocationEnv::TaskAllocationEnv(EnvDef def, std::vector<Instance> instances) : def_(std::move(def)) {
-  if (instances.empty()) throw Error("TaskAllocationEnv: the fixed instance set is empty");
+  if (instances.empty()) throw Error("environment: the fixed instance set is empty");
   for (const auto& instance : instances) {
     validate(instance, instance.name);
     if (instance.size() != instances.front().size())
-      throw Error("TaskAllocationEnv: instance '" + instance.name + "' has " + std::to_string(instance.size()) +
+      throw Error("environment: instance '" + instance.name + "' has " + std::to_string(instance.size()) +
                   " waypoints, '" + instances.front().name + "' has " +
                   std::to_string(instances.front().size()) + "; a batch needs one size N");
   }
-  if (def_.sites) throw Error("TaskAllocationEnv: a site pool draws generated instances; it cannot hold fixed ones");
+  if (def_.sites) throw Error("environment: a site pool draws generated instances; it cannot hold fixed ones");
   generated_ = false;
   def_.batch = static_cast<int>(instances.size());
   def_.waypoints = instances.front().size();
+  problem_ = def_.problem;
+  waypoints_ = def_.waypoints;
+  fixed_ = std::move(instances);
   check_def();
   start_workers();
-  fixed_ = std::move(instances);
 }
 
 void TaskAllocationEnv::check_def() const {
-  if (def_.batch < 1) throw Error("TaskAllocationEnv: batch must be at least 1 (got " + std::to_string(def_.batch) + ")");
-  if (def_.kappa < 1) throw Error("TaskAllocationEnv: kappa must be at least 1 (got " + std::to_string(def_.kappa) + ")");
+  if (def_.batch < 1) throw Error("environment: batch must be at least 1 (got " + std::to_string(def_.batch) + ")");
+  if (def_.kappa < 1) throw Error("environment: kappa must be at least 1 (got " + std::to_string(def_.kappa) + ")");
   if (def_.sites) {
     validate(*def_.sites);
-    if (def_.waypoints > def_.sites->size())
-      throw Error("TaskAllocationEnv: " + std::to_string(def_.waypoints) + " waypoints per instance, but map " +
-                  def_.sites->name + " has only " + std::to_string(def_.sites->size()) + " sites");
+    if (def_.random_starts) throw Error("environment: a map's docks are its own; random starts need generated instances");
   }
-  const Points& docks = def_.sites ? def_.sites->starts : def_.starts;
-  const int starts = def_.problem.depot == DepotKind::starts && generated_ ? static_cast<int>(docks.rows())
-                                                                           : def_.problem.robots;
-  validate(def_.problem, def_.waypoints, starts, "TaskAllocationEnv");
+  if (def_.random_starts && def_.problem.depot != DepotKind::starts)
+    throw Error("environment: random starts are docks, so the depot kind must be `starts`");
+  check_problem(def_.problem, def_.waypoints);
   make_planner(def_.planner, def_.planner_options);  // unknown names fail here, not at the first step
+}
+
+void TaskAllocationEnv::check_problem(const ProblemDef& problem, int waypoints) const {
+  if (def_.sites && waypoints > def_.sites->size())
+    throw Error(std::to_string(waypoints) + " waypoints per instance, but map " + def_.sites->name + " has only " +
+                std::to_string(def_.sites->size()) + " sites");
+  const Points& docks = def_.sites ? def_.sites->starts : def_.starts;
+  // Fixed instances bring their own docks (checked per instance when loaded); random ones are drawn K at a time.
+  const int starts = problem.depot == DepotKind::starts && generated_ && !def_.random_starts
+                         ? static_cast<int>(docks.rows())
+                         : problem.robots;
+  validate(problem, waypoints, starts, "training problem");
+  if (!generated_ && problem.depot == DepotKind::starts)
+    for (const auto& instance : fixed_)
+      if (instance.starts.rows() != problem.robots)
+        throw Error(instance.name + ": " + std::to_string(instance.starts.rows()) + " start positions for " +
+                    std::to_string(problem.robots) + " robots");
 }
 
 void TaskAllocationEnv::start_workers() {
@@ -58,8 +75,11 @@ void TaskAllocationEnv::start_workers() {
 }
 
 void TaskAllocationEnv::load(std::vector<Instance> instances, const std::vector<std::vector<int>>& chosen) {
-  const int m_count = def_.batch, n = def_.waypoints;
+  const int m_count = def_.batch, n = waypoints_, k = problem_.robots;
   observation_.waypoints = Batch(m_count, n, 2);
+  observation_.features = Batch(m_count, n, feature_count(def_.features));
+  observation_.robots = Batch(m_count, k, robot_feature_count());
+  observation_.docks.resize(m_count);
   observation_.info.names.resize(m_count);
   observation_.info.scales.resize(m_count);
   distances_.resize(m_count);
@@ -67,56 +87,66 @@ void TaskAllocationEnv::load(std::vector<Instance> instances, const std::vector<
 
   allocatable_rows_.clear();
   for (int i = 0; i < n; ++i)
-    if (!(def_.problem.depot == DepotKind::shared && i == def_.problem.depot_index)) allocatable_rows_.push_back(i);
+    if (!(problem_.depot == DepotKind::shared && i == problem_.depot_index)) allocatable_rows_.push_back(i);
 
+  const bool with_starts = problem_.depot == DepotKind::starts;
   pool_->run(m_count, [&](int m, int) {
     const Instance& instance = instances[m];
     const Normalisation norm = def_.sites ? def_.sites->frame : Normalisation::fit(instance.waypoints);
     const Points unit = norm.apply(instance.waypoints);
+    const Points docks = with_starts ? norm.apply(instance.starts) : Points(0, 2);
     observation_.waypoints.instance(m) = unit;
+    waypoint_features(def_.features, unit, problem_, docks, observation_.features.instance(m));
+    robot_features(unit, problem_, docks, observation_.robots.instance(m));
+    observation_.docks[m] = docks;
     observation_.info.names[m] = instance.name;
     observation_.info.scales[m] = norm.scale;
 
     Points nodes = unit;
-    if (def_.problem.depot == DepotKind::starts) {
-      if (instance.starts.rows() != def_.problem.robots)
-        throw Error(instance.name + ": " + std::to_string(instance.starts.rows()) + " start positions for " +
-                    std::to_string(def_.problem.robots) + " robots");
-      nodes.conservativeResize(n + def_.problem.robots, 2);
-      nodes.bottomRows(def_.problem.robots) = norm.apply(instance.starts);
+    if (with_starts) {
+      nodes.conservativeResize(n + k, 2);
+      nodes.bottomRows(k) = docks;
     }
-    distances_[m] = def_.sites ? site_distances(*def_.sites, chosen[m], def_.problem.depot == DepotKind::starts)
-                               : DistanceMatrix(nodes);
+    distances_[m] = def_.sites ? site_distances(*def_.sites, chosen[m], with_starts) : DistanceMatrix(nodes);
     Points allocatable(static_cast<Eigen::Index>(allocatable_rows_.size()), 2);
     for (std::size_t r = 0; r < allocatable_rows_.size(); ++r) allocatable.row(r) = unit.row(allocatable_rows_[r]);
     graphs_[m] = knn_graph(allocatable, def_.kappa, def_.weighting);
   });
 }
 
-const Observation& TaskAllocationEnv::reset(std::uint64_t seed) {
-  if (generated_ && def_.sites) {
+const Observation& TaskAllocationEnv::reset(std::uint64_t seed, const ResetOptions& options) {
+  ProblemDef problem = def_.problem;
+  if (options.robots != 0) problem.robots = options.robots;
+  const int n = options.waypoints != 0 ? options.waypoints : def_.waypoints;
+  if (!generated_ && n != def_.waypoints)
+    throw Error("environment: the fixed instances have " + std::to_string(def_.waypoints) + " waypoints; a reset cannot ask for " +
+                std::to_string(n));
+  check_problem(problem, n);
+  const bool reshaped = problem.robots != problem_.robots || n != waypoints_;
+  problem_ = problem;
+  waypoints_ = n;
+
+  if (generated_) {
     Pcg64 rng(seed);
     std::vector<Instance> instances(def_.batch);
-    std::vector<std::vector<int>> chosen(def_.batch);
+    std::vector<std::vector<int>> chosen(def_.sites ? def_.batch : 0);
     for (int m = 0; m < def_.batch; ++m) {
-      chosen[m] = draw_sites(*def_.sites, def_.waypoints, rng);
-      instances[m].name = def_.sites->name + "-s" + std::to_string(seed) + "-" + std::to_string(m);
-      instances[m].waypoints.resize(def_.waypoints, 2);
-      for (int i = 0; i < def_.waypoints; ++i) instances[m].waypoints.row(i) = def_.sites->sites.row(chosen[m][i]);
-      instances[m].starts = def_.sites->starts;
+      Instance& instance = instances[m];
+      if (def_.sites) {
+        chosen[m] = draw_sites(*def_.sites, n, rng);
+        instance.name = def_.sites->name + "-s" + std::to_string(seed) + "-" + std::to_string(m);
+        instance.waypoints.resize(n, 2);
+        for (int i = 0; i < n; ++i) instance.waypoints.row(i) = def_.sites->sites.row(chosen[m][i]);
+        instance.starts = def_.sites->starts;
+        continue;
+      }
+      instance.name = std::string(to_string(def_.distribution)) + "-s" + std::to_string(seed) + "-" + std::to_string(m);
+      instance.waypoints = draw_points(def_.distribution, n, rng);
+      // Docks share the generated waypoints' frame and are normalised with them.
+      instance.starts = def_.random_starts ? uniform_points(problem_.robots, rng) : def_.starts;
     }
     load(std::move(instances), chosen);
-  } else if (generated_) {
-    Pcg64 rng(seed);
-    std::vector<Instance> instances(def_.batch);
-    for (int m = 0; m < def_.batch; ++m) {
-      instances[m].name = "uniform-s" + std::to_string(seed) + "-" + std::to_string(m);
-      instances[m].waypoints = uniform_points(def_.waypoints, rng);
-      // Docks share the generated waypoints' frame and are normalised with them.
-      instances[m].starts = def_.starts;
-    }
-    load(std::move(instances));
-  } else if (!has_reset_) {
+  } else if (!has_reset_ || reshaped) {
     load(fixed_);
   }
   observation_.info.seed = seed;
@@ -126,44 +156,49 @@ const Observation& TaskAllocationEnv::reset(std::uint64_t seed) {
 }
 
 const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch* probabilities) {
-  if (!has_reset_) throw Error("TaskAllocationEnv: step() called before reset()");
-  const int m_count = def_.batch, n = def_.waypoints, k = def_.problem.robots;
-  if (allocation.rows() != m_count || allocation.cols() != n)
-    throw Error("TaskAllocationEnv: allocation has shape (" + std::to_string(allocation.rows()) + ", " +
-                std::to_string(allocation.cols()) + "), expected (M, N) = (" + std::to_string(m_count) + ", " +
-                std::to_string(n) + ")");
+  if (!has_reset_) throw Error("environment: step() called before reset()");
+  const int m_count = def_.batch, n = waypoints_, k = problem_.robots;
+  const int rows = static_cast<int>(allocation.rows());
+  if (rows < m_count || rows % m_count != 0 || allocation.cols() != n)
+    throw Error("environment: allocation has shape (" + std::to_string(allocation.rows()) + ", " +
+                std::to_string(allocation.cols()) + "), expected (M·S, N) = (a multiple of " + std::to_string(m_count) +
+                ", " + std::to_string(n) + ")");
+  const int samples = rows / m_count;
   if (probabilities) {
     if (probabilities->m != m_count || probabilities->n != n || probabilities->c != k)
-      throw Error("TaskAllocationEnv: probabilities have shape (" + std::to_string(probabilities->m) + ", " +
+      throw Error("environment: probabilities have shape (" + std::to_string(probabilities->m) + ", " +
                   std::to_string(probabilities->n) + ", " + std::to_string(probabilities->c) +
                   "), expected (M, N, K) = (" + std::to_string(m_count) + ", " + std::to_string(n) + ", " +
                   std::to_string(k) + ")");
-    if (!probabilities->data.allFinite()) throw Error("TaskAllocationEnv: probabilities contain NaN or infinity");
+    if (!probabilities->data.allFinite()) throw Error("environment: probabilities contain NaN or infinity");
   }
-  for (int m = 0; m < m_count; ++m)
-    validate_labels(std::span<const int>(allocation.row(m).data(), n), def_.problem, n,
-                    "TaskAllocationEnv instance " + std::to_string(m));
+  for (int r = 0; r < rows; ++r)
+    validate_labels(std::span<const int>(allocation.row(r).data(), n), problem_, n,
+                    samples == 1 ? "allocation of instance " + std::to_string(r)
+                                 : "allocation of instance " + std::to_string(r / samples) + ", sample " +
+                                       std::to_string(r % samples));
 
-  result_.plans.resize(m_count);
-  result_.mincut.resize(m_count);
-  result_.terminated.assign(m_count, true);
-  assignment_scratch_.resize(m_count);
+  result_.plans.resize(rows);
+  result_.mincut.resize(rows);
+  result_.terminated.assign(rows, true);
+  assignment_scratch_.resize(rows);
 
   const std::uint64_t step_seed = derive_seed(observation_.info.seed, steps_++);
-  pool_->run(m_count, [&](int m, int worker) {
-    const std::span<const int> labels(allocation.row(m).data(), n);
-    routers_[worker].route(distances_[m], labels, def_.problem, derive_seed(step_seed, m), result_.plans[m]);
+  pool_->run(rows, [&](int r, int worker) {
+    const int m = r / samples;
+    const std::span<const int> labels(allocation.row(r).data(), n);
+    routers_[worker].route(distances_[m], labels, problem_, derive_seed(step_seed, r), result_.plans[r]);
 
-    Eigen::MatrixXd& s = assignment_scratch_[m];
+    Eigen::MatrixXd& s = assignment_scratch_[r];
     s.setZero(static_cast<Eigen::Index>(allocatable_rows_.size()), k);
-    for (std::size_t r = 0; r < allocatable_rows_.size(); ++r) {
-      const int i = allocatable_rows_[r];
+    for (std::size_t a = 0; a < allocatable_rows_.size(); ++a) {
+      const int i = allocatable_rows_[a];
       if (probabilities)
-        s.row(r) = probabilities->instance(m).row(i);
+        s.row(a) = probabilities->instance(m).row(i);
       else
-        s(r, labels[i]) = 1.0;
+        s(a, labels[i]) = 1.0;
     }
-    result_.mincut[m] = mincut_loss(graphs_[m], s);
+    result_.mincut[r] = mincut_loss(graphs_[m], s);
   });
   return result_;
 }

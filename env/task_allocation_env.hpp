@@ -1,9 +1,12 @@
 // TaskAllocationEnv: the Gym-style, batched, one-shot environment of the paper.
 //
-//   reset(seed) -> observation (M, N, F=2): M instances of N waypoints in the unit square
-//                  (uniform, or drawn from a map's site pool with its own distances)
-//   step(allocation (M, N) labels in [0, K), probabilities (M, N, K))
-//        -> per instance: tours, their lengths, R0, Rc, degenerate, terminated = true
+//   reset(seed[, {K, N}]) -> observation: M instances of N waypoints in the unit square
+//                  (uniform, clustered or mixed, or drawn from a map's site pool with its
+//                  own distances), with their features (M, N, F) and robot tokens (M, K, G)
+//                  in the layouts of env/features.hpp
+//   step(allocation (M·S, N) labels in [0, K), probabilities (M, N, K))
+//        -> per row (S samples of each instance, row m·S + s): tours, their lengths,
+//           R0, Rc, degenerate, terminated = true
 //
 // Lengths and R0 are in unit-square units (multiply by info.scales[m] for the
 // instance's own units). Instances are planned in parallel; every random
@@ -17,6 +20,8 @@
 
 #include "env/batch.hpp"
 #include "env/distance.hpp"
+#include "env/features.hpp"
+#include "env/generators.hpp"
 #include "env/instance.hpp"
 #include "env/knn_graph.hpp"
 #include "env/mincut.hpp"
@@ -34,6 +39,9 @@ struct EnvDef {
   int waypoints = 50;                               // N, waypoints per instance (generated mode)
   ProblemDef problem;                               // K = 3, objective sum, min_per_robot 1, free depots
   Points starts;                                    // K×2 unit-square docks for DepotKind::starts (generated mode)
+  bool random_starts = false;                       // generated, DepotKind::starts: K docks uniform per instance instead
+  Distribution distribution = Distribution::uniform;  // generated mode's waypoints
+  WaypointLayout features = WaypointLayout::xy;     // the observation's waypoint features
   std::string planner = std::string(default_planner);
   PlannerOptions planner_options;
   int kappa = 4;                                    // κ of the κ-NN graph
@@ -53,13 +61,22 @@ struct ObservationInfo {
 
 struct Observation {
   Batch waypoints;  // (M, N, 2), unit square
+  Batch features;   // (M, N, F), EnvDef::features (env/features.hpp)
+  Batch robots;     // (M, K, G), robot tokens (env/features.hpp); K = robots.n
+  std::vector<Points> docks;      // per instance: its K×2 docks in the unit square (0×2 without)
   ObservationInfo info;
 };
 
+// What one reset may change; 0 keeps the EnvDef's value (generated mode only for waypoints).
+struct ResetOptions {
+  int robots = 0;     // K of this reset's problem
+  int waypoints = 0;  // N of this reset's instances
+};
+
 struct StepResult {
-  std::vector<Plan> plans;           // per instance: routes, route_lengths, cost (= R0), degenerate
-  std::vector<MinCutTerms> mincut;   // per instance: Rc = Rcc + Rco on the given probabilities
-  std::vector<bool> terminated;      // per instance; always true (one-shot episodes)
+  std::vector<Plan> plans;           // per row: routes, route_lengths, cost (= R0), degenerate
+  std::vector<MinCutTerms> mincut;   // per row: Rc = Rcc + Rco on its instance's probabilities (or its one-hot labels)
+  std::vector<bool> terminated;      // per row; always true (one-shot episodes)
 
   double r0(int m) const { return plans[m].cost; }
   double rc(int m) const { return mincut[m].total(); }
@@ -77,17 +94,22 @@ class TaskAllocationEnv {
   // unit square; its starts (if any) are used when problem.depot is `starts`.
   TaskAllocationEnv(EnvDef def, std::vector<Instance> instances);
 
-  const Observation& reset(std::uint64_t seed);
+  // A problem that cannot be posed with the options (N < K, K docks missing, a
+  // new N in fixed mode): mrta::Error, and the previous reset stays in force.
+  const Observation& reset(std::uint64_t seed, const ResetOptions& options = {});
 
-  // allocation: M×N; probabilities: (M, N, K) rows summing to 1, or nullptr to
-  // score Rc on the one-hot allocation. Throws mrta::Error on wrong shapes,
-  // labels outside [0, K), non-finite probabilities, or a step before reset.
+  // allocation: (M·S)×N for S >= 1 samples per instance, row m·S + s for
+  // instance m; probabilities: (M, N, K) rows summing to 1, or nullptr to score
+  // Rc on each row's one-hot allocation. Row r's tours are seeded with
+  // derive_seed(step seed, r). Throws mrta::Error on wrong shapes, labels
+  // outside [0, K), non-finite probabilities, or a step before reset.
   const StepResult& step(const Labels& allocation, const Batch* probabilities = nullptr);
 
   const EnvDef& def() const { return def_; }
   int batch() const { return def_.batch; }
-  int waypoints() const { return def_.waypoints; }
-  int robots() const { return def_.problem.robots; }
+  int waypoints() const { return waypoints_; }  // N of the last reset
+  int robots() const { return problem_.robots; }  // K of the last reset
+  const ProblemDef& problem() const { return problem_; }  // the last reset's
   const Observation& observation() const { return observation_; }
   const DistanceMatrix& distances(int m) const { return distances_[m]; }
   // κ-NN graph over instance m's allocatable waypoints (a shared depot excluded),
@@ -97,11 +119,14 @@ class TaskAllocationEnv {
 
  private:
   void check_def() const;
+  void check_problem(const ProblemDef& problem, int waypoints) const;
   void start_workers();  // the pool and one Router per worker
   // Normalises, builds distances and graphs; `chosen` are the pool sites of each instance (map mode) or empty.
   void load(std::vector<Instance> instances, const std::vector<std::vector<int>>& chosen = {});
 
   EnvDef def_;
+  ProblemDef problem_;  // def_.problem with the last reset's K
+  int waypoints_ = 0;   // the last reset's N
   bool generated_ = true;
   bool has_reset_ = false;
   std::uint64_t steps_ = 0;

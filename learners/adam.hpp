@@ -27,6 +27,9 @@ class Adam {
   double step();
 
   std::int64_t steps() const { return t_; }
+  // The rate of the next steps (a schedule sets it before each step).
+  void set_learning_rate(double lr) { def_.lr = lr; }
+  double learning_rate() const { return def_.lr; }
   // Moment estimates, one matrix per parameter, for checkpoints.
   std::vector<RowMatrix>& first_moments() { return m_; }
   std::vector<RowMatrix>& second_moments() { return v_; }

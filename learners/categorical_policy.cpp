@@ -14,18 +14,19 @@ void CategoricalPolicy::set_logits(const Batch& logits) {
   probabilities_.data.array().colwise() /= probabilities_.data.rowwise().sum().array();
 }
 
-void CategoricalPolicy::sample(std::uint64_t seed, Labels& labels) const {
+void CategoricalPolicy::sample(std::uint64_t seed, Labels& labels, int samples) const {
   const Batch& p = probabilities_;
-  labels.resize(p.m, p.n);
-  for (int m = 0; m < p.m; ++m) {
-    Pcg64 rng(derive_seed(seed, static_cast<std::uint64_t>(m)));
+  labels.resize(static_cast<Eigen::Index>(p.m) * samples, p.n);
+  for (Eigen::Index r = 0; r < labels.rows(); ++r) {
+    const Eigen::Index m = r / samples;
+    Pcg64 rng(derive_seed(seed, static_cast<std::uint64_t>(r)));
     for (int n = 0; n < p.n; ++n) {
-      const auto row = p.data.row(static_cast<Eigen::Index>(m) * p.n + n);
+      const auto row = p.data.row(m * p.n + n);
       double u = rng.uniform();
       int k = 0;
       // Inverse CDF; the last robot takes any rounding remainder.
       while (k < p.c - 1 && (u -= row(k)) >= 0.0) ++k;
-      labels(m, n) = k;
+      labels(r, n) = k;
     }
   }
 }
@@ -43,9 +44,10 @@ void CategoricalPolicy::greedy(Labels& labels) const {
 
 std::vector<double> CategoricalPolicy::log_prob(const Labels& labels) const {
   const Batch& p = probabilities_;
-  std::vector<double> result(p.m, 0.0);
-  for (int m = 0; m < p.m; ++m)
-    for (int n = 0; n < p.n; ++n) result[m] += std::log(p.data(static_cast<Eigen::Index>(m) * p.n + n, labels(m, n)));
+  const Eigen::Index samples = p.m > 0 ? labels.rows() / p.m : 1;
+  std::vector<double> result(static_cast<std::size_t>(labels.rows()), 0.0);
+  for (Eigen::Index r = 0; r < labels.rows(); ++r)
+    for (int n = 0; n < p.n; ++n) result[r] += std::log(p.data((r / samples) * p.n + n, labels(r, n)));
   return result;
 }
 
@@ -60,11 +62,26 @@ void CategoricalPolicy::log_prob_gradient(const Labels& labels, const std::vecto
                                           Batch& dlogits) const {
   const Batch& p = probabilities_;
   if (dlogits.m != p.m || dlogits.n != p.n || dlogits.c != p.c) dlogits = Batch(p.m, p.n, p.c);
+  const Eigen::Index samples = p.m > 0 ? labels.rows() / p.m : 1;
   for (int m = 0; m < p.m; ++m) {
     auto block = dlogits.instance(m);
-    block = -weight[m] * p.instance(m);
-    for (int n = 0; n < p.n; ++n) block(n, labels(m, n)) += weight[m];
+    double total = 0.0;
+    for (Eigen::Index s = 0; s < samples; ++s) total += weight[m * samples + s];
+    block = -total * p.instance(m);
+    for (Eigen::Index s = 0; s < samples; ++s) {
+      const Eigen::Index r = m * samples + s;
+      for (int n = 0; n < p.n; ++n) block(n, labels(r, n)) += weight[r];
+    }
   }
+}
+
+void CategoricalPolicy::add_entropy_gradient(double coefficient, Batch& dlogits) const {
+  const auto& p = probabilities_.data.array();
+  if (probabilities_.data.rows() == 0) return;
+  const Eigen::ArrayXXd log_p = p.max(1e-300).log();
+  const Eigen::ArrayXd entropy = -(p * log_p).rowwise().sum();
+  const double scale = coefficient / static_cast<double>(probabilities_.data.rows());
+  dlogits.data.array() -= scale * p * (log_p.colwise() + entropy);
 }
 
 void CategoricalPolicy::add_probability_gradient(const Batch& dprobabilities, Batch& dlogits) const {

@@ -11,10 +11,13 @@
 namespace mrta {
 
 namespace {
-constexpr const char* header =
+constexpr const char* old_header =
     "step,mean_cost,degenerate_rate,mean_rc,loss,entropy,grad_norm,validation_cost,validation_degenerate_rate,"
     "kmeans_cost,steps_per_second";
-constexpr int columns = 11;
+constexpr int old_columns = 11;
+constexpr const char* header =
+    "step,mean_cost,degenerate_rate,mean_rc,loss,entropy,grad_norm,validation_cost,validation_degenerate_rate,"
+    "kmeans_cost,steps_per_second,robots,waypoints,lr";
 
 // Shortest text that reads back to the same double, so a resumed run's CSV matches a straight one.
 std::string number(double value) { return fmt::format("{}", value); }
@@ -24,10 +27,11 @@ std::string optional_number(const std::optional<double>& value) { return value ?
 std::string metrics_csv(const std::vector<MetricsRow>& rows) {
   std::string out = std::string(header) + "\n";
   for (const auto& r : rows)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", r.step, number(r.mean_cost), number(r.degenerate_rate),
-                       number(r.mean_rc), number(r.loss), number(r.entropy), number(r.grad_norm),
-                       optional_number(r.validation_cost), optional_number(r.validation_degenerate_rate),
-                       number(r.kmeans_cost), number(r.steps_per_second));
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.step, number(r.mean_cost),
+                       number(r.degenerate_rate), number(r.mean_rc), number(r.loss), number(r.entropy),
+                       number(r.grad_norm), optional_number(r.validation_cost),
+                       optional_number(r.validation_degenerate_rate), number(r.kmeans_cost),
+                       number(r.steps_per_second), r.robots, r.waypoints, number(r.lr));
   return out;
 }
 
@@ -35,7 +39,9 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw Error(path.string() + ": cannot open");
   std::string line;
-  if (!std::getline(in, line) || line != header) throw Error(path.string() + " line 1: not an mrta metrics.csv header");
+  if (!std::getline(in, line) || (line != header && line != old_header))
+    throw Error(path.string() + " line 1: not an mrta metrics.csv header");
+  const int columns = line == header ? old_columns + 3 : old_columns;
   std::vector<MetricsRow> rows;
   for (int line_number = 2; std::getline(in, line); ++line_number) {
     std::vector<std::string> fields;
@@ -67,6 +73,11 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& path) {
     r.validation_degenerate_rate = parse_optional(fields[8]);
     r.kmeans_cost = parse(fields[9]);
     r.steps_per_second = parse(fields[10]);
+    if (columns > old_columns) {
+      r.robots = static_cast<int>(parse(fields[11]));
+      r.waypoints = static_cast<int>(parse(fields[12]));
+      r.lr = parse(fields[13]);
+    }
     rows.push_back(r);
   }
   return rows;

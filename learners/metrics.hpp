@@ -22,11 +22,15 @@ struct MetricsRow {
   std::optional<double> validation_degenerate_rate;
   double kmeans_cost = 0.0;                 // kmeans on the same validation set
   double steps_per_second = 0.0;            // wall-clock throughput of this step
+  int robots = 0;                           // K of this step's instances
+  int waypoints = 0;                        // N of this step's instances
+  double lr = 0.0;                          // the learning rate of this step's update
 };
 
 // The CSV header and row format, columns in MetricsRow order.
 std::string metrics_csv(const std::vector<MetricsRow>& rows);
-// Reads a metrics.csv written by metrics_csv; malformed: mrta::Error naming the file and line.
+// Reads a metrics.csv written by metrics_csv (or by a build from before the robots, waypoints
+// and lr columns: those read as 0); malformed: mrta::Error naming the file and line.
 std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& path);
 
 }  // namespace mrta

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -32,20 +35,86 @@ void check(const TrainDef& def) {
     if (!ok) throw Error("train: " + what);
   };
   require(def.steps >= 1, "--steps must be at least 1 (got " + std::to_string(def.steps) + ")");
-  require(def.batch >= 2, "--batch must be at least 2, since R0 is normalised over the batch (got " +
-                              std::to_string(def.batch) + ")");
+  require(def.batch >= 2 || (def.batch >= 1 && def.samples_per_instance >= 2),
+          "--batch must be at least 2, since R0 is normalised over the batch (got " + std::to_string(def.batch) + ")");
+  require(def.samples_per_instance >= 1, "--samples-per-instance must be at least 1");
+  require(def.reward.baseline == Baseline::batch || def.samples_per_instance >= 2,
+          "--baseline instance compares samples of one instance: give --samples-per-instance 2 or more");
   require(def.validate_every >= 1, "validate_every must be at least 1");
   require(def.checkpoint_every >= 1, "checkpoint_every must be at least 1");
   require(def.validation_size >= 1, "validation_size must be at least 1");
   require(def.adam.lr > 0 && std::isfinite(def.adam.lr), "--lr must be a positive number");
+  require(def.lr_schedule == "constant" || def.lr_schedule == "cosine",
+          "--lr-schedule must be constant or cosine (got '" + def.lr_schedule + "')");
+  require(def.entropy >= 0 && std::isfinite(def.entropy), "--entropy must be a number >= 0");
   require(def.reward.lambda >= 0 && def.reward.lambda <= 1, "--lambda must be in [0, 1]");
-  require(def.problem.depot == DepotKind::none,
-          "training uses free depots (the paper's setting), or a map's docks with --from-starts");
+  require(def.problem.depot == DepotKind::none, "the depot kind is set by --depot and --starts");
+  require(def.robots_max == 0 || def.robots_max >= def.problem.robots, "--robots MIN:MAX needs MIN <= MAX");
+  require(def.waypoints_max == 0 || def.waypoints_max >= def.waypoints, "--waypoints MIN:MAX needs MIN <= MAX");
   require(!def.from_starts || !def.scenario.empty(), "--from-starts needs --scenario FILE (its robots' docks)");
+  require(def.scenario.empty() || (def.depot == TrainDepot::none && def.starts == TrainStarts::none),
+          "on a map the robots leave from its docks (--from-starts); --depot and --starts are for generated instances");
+  require(def.scenario.empty() || def.distribution == Distribution::uniform,
+          "on a map the waypoints are its sites; --distribution is for generated instances");
+  require(def.depot == TrainDepot::none || def.starts == TrainStarts::none, "--depot first and --starts random exclude each other");
   require(def.distance == "euclidean" || def.distance == "grid",
           "--distance must be euclidean or grid (got '" + def.distance + "')");
   require(def.distance == "euclidean" || !def.scenario.empty(), "--distance grid needs --scenario FILE (a map)");
   require(def.grid_resolution > 0 && std::isfinite(def.grid_resolution), "--grid-resolution must be positive");
+}
+
+int robots_max(const TrainDef& def) { return std::max(def.problem.robots, def.robots_max); }
+int waypoints_max(const TrainDef& def) { return std::max(def.waypoints, def.waypoints_max); }
+
+// The problem every instance poses, but for K: the depot kind from --depot, --starts or --from-starts.
+ProblemDef training_problem(const TrainDef& def) {
+  ProblemDef problem = def.problem;
+  if (def.depot == TrainDepot::first) {
+    problem.depot = DepotKind::shared;
+    problem.depot_index = 0;
+  }
+  if (def.starts == TrainStarts::random || def.from_starts) problem.depot = DepotKind::starts;
+  return problem;
+}
+
+// The agent; K is fixed for an agent built for one K, so a K range needs one that takes any.
+std::unique_ptr<Agent> build_agent(const TrainDef& def) {
+  const AgentSpec& spec = agent_spec(def.agent);
+  if (!spec.any_robots && robots_max(def) != def.problem.robots)
+    throw Error("train: agent '" + def.agent + "' is built for one number of robots; --robots " +
+                std::to_string(def.problem.robots) + ":" + std::to_string(robots_max(def)) +
+                " needs an agent that takes any K (see `mrta agents`)");
+  return make_agent(def.agent, {2, def.problem.robots}, def.agent_options, derive_seed(def.seed, 0));
+}
+
+TrainedFor record_of(const TrainDef& def) {
+  TrainedFor r;
+  const ProblemDef problem = training_problem(def);
+  r.objective = problem.objective;
+  r.depot = problem.depot;
+  r.open = problem.open;
+  r.min_per_robot = problem.min_per_robot;
+  r.robots_min = def.problem.robots;
+  r.robots_max = robots_max(def);
+  r.waypoints_min = def.waypoints;
+  r.waypoints_max = waypoints_max(def);
+  r.distribution = def.scenario.empty() ? std::string(to_string(def.distribution))
+                                        : "map:" + std::filesystem::path(def.scenario).filename().string();
+  return r;
+}
+
+// Up to `most` values from lo to hi, both ends included, evenly spread.
+std::vector<int> spread(int lo, int hi, int most) {
+  std::vector<int> values;
+  if (hi - lo + 1 <= most) {
+    for (int v = lo; v <= hi; ++v) values.push_back(v);
+    return values;
+  }
+  for (int i = 0; i < most; ++i) {
+    const int v = lo + static_cast<int>(std::lround(static_cast<double>(i) * (hi - lo) / (most - 1)));
+    if (values.empty() || values.back() != v) values.push_back(v);
+  }
+  return values;
 }
 
 // The map's sites and their distances, once for both environments; none without a scenario.
@@ -64,13 +133,16 @@ std::shared_ptr<const SitePool> site_pool_of(const TrainDef& def, WorkerPool& wo
   return pool;
 }
 
-EnvDef env_def(const TrainDef& def, int batch, std::shared_ptr<const SitePool> sites) {
+EnvDef env_def(const TrainDef& def, int batch, std::shared_ptr<const SitePool> sites, WaypointLayout features,
+              Distribution distribution) {
   EnvDef env;
   env.sites = std::move(sites);
   env.batch = batch;
   env.waypoints = def.waypoints;
-  env.problem = def.problem;
-  if (def.from_starts) env.problem.depot = DepotKind::starts;  // the pool's docks, one per robot
+  env.problem = training_problem(def);
+  env.random_starts = def.starts == TrainStarts::random;
+  env.distribution = distribution;
+  env.features = features;
   env.planner = def.planner;
   env.kappa = def.kappa;
   env.threads = def.threads;
@@ -88,6 +160,32 @@ Evaluation evaluate(const StepResult& result, double penalty) {
   e.mean_cost /= static_cast<double>(result.plans.size());
   e.degenerate_rate /= static_cast<double>(result.plans.size());
   return e;
+}
+
+constexpr const char* validation_header = "step,distribution,robots,waypoints,cost,degenerate_rate,kmeans_cost";
+
+// One row of validation.csv; numbers in their shortest exact form, as metrics.csv.
+std::string validation_line(int step, const CellEvaluation& r) {
+  return fmt::format("{},{},{},{},{},{},{}", step, r.cell.distribution, r.cell.robots, r.cell.waypoints,
+                     r.agent.mean_cost, r.agent.degenerate_rate, r.kmeans.mean_cost);
+}
+
+// validation.csv's rows up to `step` (a resumed run retraces the later ones); none without the file.
+std::vector<std::string> validation_lines_until(const fs::path& path, int step) {
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  if (!in) return lines;
+  std::string line;
+  if (!std::getline(in, line) || line != validation_header)
+    throw Error(path.string() + " line 1: not an mrta validation.csv header");
+  for (int number = 2; std::getline(in, line); ++number) {
+    int row_step = 0;
+    const auto [end, error] = std::from_chars(line.data(), line.data() + line.size(), row_step);
+    if (error != std::errc() || end == line.data() + line.size() || *end != ',')
+      throw Error(path.string() + " line " + std::to_string(number) + ": expected a step number first");
+    if (row_step <= step) lines.push_back(line);
+  }
+  return lines;
 }
 
 json read_json_file(const fs::path& path) {
@@ -132,8 +230,70 @@ std::string train_def_json(const TrainDef& def) {
             {"distance", def.distance},
             {"site_spacing", def.site_spacing},
             {"grid_resolution", def.grid_resolution},
-            {"from_starts", def.from_starts}};
+            {"from_starts", def.from_starts},
+            {"waypoints_max", def.waypoints_max},
+            {"robots_max", def.robots_max},
+            {"open", def.problem.open},
+            {"depot", def.depot == TrainDepot::first ? "first" : "none"},
+            {"starts", def.starts == TrainStarts::random ? "random" : "none"},
+            {"distribution", std::string(to_string(def.distribution))},
+            {"baseline", std::string(to_string(def.reward.baseline))},
+            {"samples_per_instance", def.samples_per_instance},
+            {"scale_advantage", def.reward.scale_advantage},
+            {"entropy", def.entropy},
+            {"lr_schedule", def.lr_schedule}};
   return j.dump(2) + "\n";
+}
+
+std::string train_def_toml(const TrainDef& def) {
+  auto quoted = [](const std::string& text) { return json(text).dump(); };  // a JSON string is a TOML basic string
+  auto range = [](int lo, int hi) { return hi > lo ? fmt::format("\"{}:{}\"", lo, hi) : fmt::format("\"{}\"", lo); };
+  std::string out = "# mrta train --config: the flags of this run (flags on the command line override them)\n";
+  auto line = [&](const std::string& key, const std::string& value) { out += key + " = " + value + "\n"; };
+  auto flag = [&](const std::string& key, bool on) {
+    if (on) line(key, "true");  // a flag left off stays off
+  };
+  line("agent", quoted(def.agent));
+  if (!def.agent_options.empty()) {
+    std::string list;
+    for (const auto& [key, value] : def.agent_options) list += (list.empty() ? "" : ", ") + quoted(key + "=" + value);
+    line("agent-option", "[" + list + "]");
+  }
+  line("waypoints", range(def.waypoints, def.waypoints_max));
+  line("robots", range(def.problem.robots, def.robots_max));
+  line("steps", std::to_string(def.steps));
+  line("batch", std::to_string(def.batch));
+  line("lr", fmt::format("{}", def.adam.lr));
+  line("lr-schedule", quoted(def.lr_schedule));
+  line("clip", fmt::format("{}", def.adam.clip_norm));
+  line("lambda", fmt::format("{}", def.reward.lambda));
+  line("penalty", fmt::format("{}", def.reward.penalty));
+  flag("mincut-loss", def.reward.mincut_as_loss);
+  line("entropy", fmt::format("{}", def.entropy));
+  line("baseline", quoted(std::string(to_string(def.reward.baseline))));
+  line("samples-per-instance", std::to_string(def.samples_per_instance));
+  flag("scale-advantage", def.reward.scale_advantage);
+  line("objective", quoted(std::string(to_string(def.problem.objective))));
+  line("min-per-robot", std::to_string(def.problem.min_per_robot));
+  flag("open", def.problem.open);
+  line("depot", quoted(def.depot == TrainDepot::first ? "first" : "none"));
+  line("starts", quoted(def.starts == TrainStarts::random ? "random" : "none"));
+  line("distribution", quoted(std::string(to_string(def.distribution))));
+  line("planner", quoted(def.planner));
+  line("kappa", std::to_string(def.kappa));
+  line("seed", std::to_string(def.seed));
+  line("validate-every", std::to_string(def.validate_every));
+  line("validation-size", std::to_string(def.validation_size));
+  line("checkpoint-every", std::to_string(def.checkpoint_every));
+  line("threads", std::to_string(def.threads));
+  line("distance", quoted(def.distance));
+  if (!def.scenario.empty()) {  // the map's flags need --scenario
+    line("scenario", quoted(def.scenario));
+    line("site-spacing", fmt::format("{}", def.site_spacing));
+    line("grid-resolution", fmt::format("{}", def.grid_resolution));
+    flag("from-starts", def.from_starts);
+  }
+  return out;
 }
 
 TrainDef read_train_def(const fs::path& path) {
@@ -169,6 +329,18 @@ TrainDef read_train_def(const fs::path& path) {
     def.site_spacing = j.value("site_spacing", def.site_spacing);
     def.grid_resolution = j.value("grid_resolution", def.grid_resolution);
     def.from_starts = j.value("from_starts", def.from_starts);
+    // Runs from before depots, ranges and baselines trained the paper's way.
+    def.waypoints_max = j.value("waypoints_max", def.waypoints_max);
+    def.robots_max = j.value("robots_max", def.robots_max);
+    def.problem.open = j.value("open", def.problem.open);
+    def.depot = parse_train_depot(j.value("depot", std::string("none")));
+    def.starts = parse_train_starts(j.value("starts", std::string("none")));
+    def.distribution = parse_distribution(j.value("distribution", std::string("uniform")));
+    def.reward.baseline = parse_baseline(j.value("baseline", std::string("batch")));
+    def.samples_per_instance = j.value("samples_per_instance", def.samples_per_instance);
+    def.reward.scale_advantage = j.value("scale_advantage", def.reward.scale_advantage);
+    def.entropy = j.value("entropy", def.entropy);
+    def.lr_schedule = j.value("lr_schedule", def.lr_schedule);
   } catch (const json::exception& e) {
     throw Error(path.string() + ": not an mrta training config: " + e.what());
   } catch (const Error& e) {
@@ -190,92 +362,178 @@ fs::path latest_agent_checkpoint(const fs::path& dir) {
 Trainer::Trainer(TrainDef def)
     : def_((check(def), std::move(def))),
       agent_workers_(def_.threads),
-      agent_(make_agent(def_.agent, {2, def_.problem.robots}, def_.agent_options, derive_seed(def_.seed, 0))),
+      agent_(build_agent(def_)),
+      trained_for_(record_of(def_)),
       sites_(site_pool_of(def_, agent_workers_)),
-      env_(env_def(def_, def_.batch, sites_)),
-      validation_env_(env_def(def_, def_.validation_size, sites_)),
-      adam_(std::make_unique<Adam>(agent_->parameters(), def_.adam)) {
+      env_(env_def(def_, def_.batch, sites_, agent_->waypoint_layout(), def_.distribution)) {
   agent_->set_workers(&agent_workers_);
+  agent_->set_trained_for(trained_for_);
+  // The validation cells, one environment per distribution they draw from.
+  std::vector<std::string> distributions;
+  if (sites_) distributions = {"map"};
+  else if (def_.distribution == Distribution::mixed) distributions = {"uniform", "clustered"};
+  else distributions = {std::string(to_string(def_.distribution))};
+  for (const auto& name : distributions) {
+    const Distribution drawn = name == "map" ? Distribution::uniform : parse_distribution(name);
+    validation_envs_.push_back(std::make_unique<TaskAllocationEnv>(
+        env_def(def_, def_.validation_size, sites_, agent_->waypoint_layout(), drawn)));
+    for (int k : spread(def_.problem.robots, robots_max(def_), 5))
+      for (int n : spread(def_.waypoints, waypoints_max(def_), 3)) {
+        cells_.push_back({name == "map" ? sites_->name : name, k, n});
+        cell_env_.push_back(static_cast<int>(validation_envs_.size()) - 1);
+      }
+  }
+  adam_ = std::make_unique<Adam>(agent_->parameters(), def_.adam);
   // kmeans on the validation set, once: the bar the learned policy is measured against.
-  kmeans_ = evaluate_allocator(*make_allocator("kmeans"));
+  auto kmeans = make_allocator("kmeans");
+  kmeans_ = evaluate_cells(
+      [&](TaskAllocationEnv& env, const Observation& obs, Labels& labels) {
+        labels.resize(obs.waypoints.m, obs.waypoints.n);
+        for (int m = 0; m < obs.waypoints.m; ++m) {
+          const auto row = kmeans->allocate(obs.waypoints.instance(m), env.problem(), def_.validation_seed);
+          for (int n = 0; n < obs.waypoints.n; ++n) labels(m, n) = row[n];
+        }
+      },
+      &kmeans_cells_);
+}
+
+ResetOptions Trainer::step_shape(std::uint64_t t) const {
+  ResetOptions shape;
+  const int k_max = robots_max(def_), n_max = waypoints_max(def_);
+  if (k_max == def_.problem.robots && n_max == def_.waypoints) return shape;
+  Pcg64 rng(derive_seed(derive_seed(def_.seed, 2 * t), 1));
+  shape.robots = def_.problem.robots + static_cast<int>(rng.below(static_cast<std::uint64_t>(k_max - def_.problem.robots + 1)));
+  shape.waypoints = def_.waypoints + static_cast<int>(rng.below(static_cast<std::uint64_t>(n_max - def_.waypoints + 1)));
+  return shape;
+}
+
+Evaluation Trainer::evaluate_cells(
+    const std::function<void(TaskAllocationEnv&, const Observation&, Labels&)>& allocate, std::vector<Evaluation>* per_cell) {
+  Evaluation mean;
+  if (per_cell) per_cell->clear();
+  Labels labels;
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    TaskAllocationEnv& env = *validation_envs_[static_cast<std::size_t>(cell_env_[c])];
+    const Observation& obs = env.reset(def_.validation_seed, {cells_[c].robots, cells_[c].waypoints});
+    allocate(env, obs, labels);
+    const Evaluation e = evaluate(env.step(labels), def_.reward.penalty);
+    if (per_cell) per_cell->push_back(e);
+    mean.mean_cost += e.mean_cost / static_cast<double>(cells_.size());
+    mean.degenerate_rate += e.degenerate_rate / static_cast<double>(cells_.size());
+  }
+  return mean;
 }
 
 Evaluation Trainer::evaluate_allocator(Allocator& allocator) {
-  const Observation& obs = validation_env_.reset(def_.validation_seed);
-  Labels labels(obs.waypoints.m, obs.waypoints.n);
-  for (int m = 0; m < obs.waypoints.m; ++m) {
-    const Points unit = obs.waypoints.instance(m);
-    const auto row = allocator.allocate(unit, def_.problem, def_.validation_seed);
-    for (int n = 0; n < obs.waypoints.n; ++n) labels(m, n) = row[n];
-  }
-  return evaluate(validation_env_.step(labels), def_.reward.penalty);
+  return evaluate_cells(
+      [&](TaskAllocationEnv& env, const Observation& obs, Labels& labels) {
+        labels.resize(obs.waypoints.m, obs.waypoints.n);
+        for (int m = 0; m < obs.waypoints.m; ++m) {
+          allocator.set_docks(obs.docks[m]);
+          const auto row = allocator.allocate(obs.waypoints.instance(m), env.problem(), def_.validation_seed);
+          for (int n = 0; n < obs.waypoints.n; ++n) labels(m, n) = row[n];
+        }
+      },
+      nullptr);
 }
 
 MetricsRow Trainer::train_step() {
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t t = static_cast<std::uint64_t>(step_) + 1;
-  const Observation& obs = env_.reset(derive_seed(def_.seed, 2 * t));
-  policy_.set_logits(agent_->forward(obs.waypoints));
-  policy_.sample(derive_seed(def_.seed, 2 * t + 1), labels_);
+  const Observation& obs = env_.reset(derive_seed(def_.seed, 2 * t), step_shape(t));
+  const int samples = def_.samples_per_instance, k = env_.robots(), n = env_.waypoints();
+  policy_.set_logits(agent_->forward(obs.features, obs.robots));
+  policy_.sample(derive_seed(def_.seed, 2 * t + 1), labels_, samples);
   const StepResult& result = env_.step(labels_, &policy_.probabilities());
-  const Rewards rewards = combine_rewards(result, def_.reward);
+  const Rewards rewards = combine_rewards(result, def_.reward, samples);
 
-  // loss = -mean_m(R_m · log p_m): d loss / d log p_m = -R_m / M.
-  const int batch = def_.batch;
-  std::vector<double> weight(batch);
+  // loss = -mean_r(R_r · log p_r) over the M·S rows: d loss / d log p_r = -R_r / (M·S).
+  const int batch = def_.batch, rows = batch * samples;
+  std::vector<double> weight(static_cast<std::size_t>(rows));
   const std::vector<double> log_p = policy_.log_prob(labels_);
   double loss = 0.0;
-  for (int m = 0; m < batch; ++m) {
-    weight[m] = -rewards.total[m] / batch;
-    loss += weight[m] * log_p[m];
+  for (int r = 0; r < rows; ++r) {
+    weight[r] = -rewards.total[r] / rows;
+    loss += weight[r] * log_p[r];
   }
   policy_.log_prob_gradient(labels_, weight, dlogits_);
+  const double entropy = policy_.mean_entropy();
+  if (def_.entropy > 0) {
+    loss -= def_.entropy * entropy;
+    policy_.add_entropy_gradient(-def_.entropy, dlogits_);
+  }
 
   double rc_sum = 0.0;
-  for (int m = 0; m < batch; ++m) rc_sum += result.rc(m);
+  for (int r = 0; r < rows; ++r) rc_sum += result.rc(r);
   if (def_.reward.mincut_as_loss) {
     // λ·mean_m Rc(P_m), differentiated through the probabilities of the allocatable rows.
-    const auto& rows = env_.allocatable_rows();
-    if (dprobabilities_.m != batch) dprobabilities_ = Batch(batch, def_.waypoints, def_.problem.robots);
+    const auto& allocatable = env_.allocatable_rows();
+    if (dprobabilities_.m != batch || dprobabilities_.n != n || dprobabilities_.c != k)
+      dprobabilities_ = Batch(batch, n, k);
     dprobabilities_.data.setZero();
-    Eigen::MatrixXd s(static_cast<Eigen::Index>(rows.size()), def_.problem.robots);
+    Eigen::MatrixXd s(static_cast<Eigen::Index>(allocatable.size()), k);
+    double rc_loss = 0.0;
     for (int m = 0; m < batch; ++m) {
-      for (std::size_t r = 0; r < rows.size(); ++r) s.row(r) = policy_.probabilities().instance(m).row(rows[r]);
-      mincut_loss(env_.graph(m), s, &rc_gradient_);
-      for (std::size_t r = 0; r < rows.size(); ++r)
-        dprobabilities_.instance(m).row(rows[r]) = (def_.reward.lambda / batch) * rc_gradient_.row(r);
+      for (std::size_t a = 0; a < allocatable.size(); ++a) s.row(a) = policy_.probabilities().instance(m).row(allocatable[a]);
+      rc_loss += mincut_loss(env_.graph(m), s, &rc_gradient_).total();
+      for (std::size_t a = 0; a < allocatable.size(); ++a)
+        dprobabilities_.instance(m).row(allocatable[a]) = (def_.reward.lambda / batch) * rc_gradient_.row(a);
     }
-    loss += def_.reward.lambda * rc_sum / batch;
+    loss += def_.reward.lambda * rc_loss / batch;
     policy_.add_probability_gradient(dprobabilities_, dlogits_);
   }
 
   agent_->zero_grad();
   agent_->backward(dlogits_);
+  if (def_.lr_schedule == "cosine")
+    adam_->set_learning_rate(def_.adam.lr * 0.5 * (1.0 + std::cos(std::numbers::pi * static_cast<double>(t - 1) / def_.steps)));
   MetricsRow row;
+  row.lr = adam_->learning_rate();
   row.grad_norm = adam_->step();
   step_ = static_cast<int>(t);
 
   row.step = step_;
+  row.robots = k;
+  row.waypoints = n;
   double cost = 0.0, degenerate = 0.0;
-  for (int m = 0; m < batch; ++m) {
-    cost += rewards.r0[m];
-    degenerate += result.degenerate(m) ? 1.0 : 0.0;
+  for (int r = 0; r < rows; ++r) {
+    cost += rewards.r0[r];
+    degenerate += result.degenerate(r) ? 1.0 : 0.0;
   }
-  row.mean_cost = cost / batch;
-  row.degenerate_rate = degenerate / batch;
-  row.mean_rc = rc_sum / batch;
+  row.mean_cost = cost / rows;
+  row.degenerate_rate = degenerate / rows;
+  row.mean_rc = rc_sum / rows;
   row.loss = loss;
-  row.entropy = policy_.mean_entropy();
+  row.entropy = entropy;
   row.kmeans_cost = kmeans_.mean_cost;
   row.steps_per_second = 1.0 / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return row;
 }
 
 Evaluation Trainer::validate() {
-  const Observation& obs = validation_env_.reset(def_.validation_seed);
-  policy_.set_logits(agent_->forward(obs.waypoints));
-  policy_.greedy(labels_);
-  return evaluate(validation_env_.step(labels_), def_.reward.penalty);
+  std::vector<Evaluation> per_cell;
+  const Evaluation mean = evaluate_cells(
+      [&](TaskAllocationEnv&, const Observation& obs, Labels& labels) {
+        policy_.set_logits(agent_->forward(obs.features, obs.robots));
+        policy_.greedy(labels);
+      },
+      &per_cell);
+  last_validation_.clear();
+  for (std::size_t c = 0; c < cells_.size(); ++c) last_validation_.push_back({cells_[c], per_cell[c], kmeans_cells_[c]});
+  return mean;
+}
+
+std::string Trainer::curve_title() const {
+  auto range = [](int lo, int hi) { return hi > lo ? fmt::format("{}..{}", lo, hi) : std::to_string(lo); };
+  return fmt::format("{} N={} K={} ({}{})", def_.agent, range(def_.waypoints, waypoints_max(def_)),
+                     range(def_.problem.robots, robots_max(def_)), to_string(def_.problem.objective),
+                     def_.depot == TrainDepot::first ? ", shared depot" : "");
+}
+
+void Trainer::write_validation_csv(const fs::path& dir) const {
+  std::string csv = std::string(validation_header) + "\n";
+  for (const auto& line : validation_log_) csv += line + "\n";
+  write_file_atomically(dir / "validation.csv", csv);
 }
 
 void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
@@ -294,18 +552,19 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
     fs::create_directories(dir / "checkpoints");
   }
   write_file_atomically(dir / "config.json", train_def_json(def_));
+  write_file_atomically(dir / "config.toml", train_def_toml(def_));
 
-  const std::string title = fmt::format("{} N={} K={} ({})", def_.agent, def_.waypoints, def_.problem.robots,
-                                        to_string(def_.problem.objective));
   auto write_logs = [&] {
     write_file_atomically(dir / "metrics.csv", metrics_csv(metrics_));
-    write_file_atomically(dir / "curve.svg", training_curve_svg(metrics_, title));
+    write_validation_csv(dir);
+    write_file_atomically(dir / "curve.svg", training_curve_svg(metrics_, curve_title()));
   };
   while (step_ < def_.steps) {
     MetricsRow row = train_step();
     const bool last = step_ == def_.steps;
     if (step_ % def_.validate_every == 0 || last) {
       const Evaluation e = validate();
+      for (const auto& cell : last_validation_) validation_log_.push_back(validation_line(step_, cell));
       row.validation_cost = e.mean_cost;
       row.validation_degenerate_rate = e.degenerate_rate;
       // best.agent: the weights with the lowest validation cost so far, the ones to ship.
@@ -356,9 +615,8 @@ void Trainer::save_checkpoint(const fs::path& dir) {
   write_file_atomically(folder / (name + ".state"), std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 
   write_file_atomically(dir / "metrics.csv", metrics_csv(metrics_));
-  write_file_atomically(dir / "curve.svg",
-                        training_curve_svg(metrics_, fmt::format("{} N={} K={} ({})", def_.agent, def_.waypoints,
-                                                                 def_.problem.robots, to_string(def_.problem.objective))));
+  write_validation_csv(dir);
+  write_file_atomically(dir / "curve.svg", training_curve_svg(metrics_, curve_title()));
   // latest.json moves only once both files are whole: a crash before this line keeps the previous checkpoint.
   write_file_atomically(folder / "latest.json",
                         json{{"step", step_}, {"agent", name + ".agent"}, {"state", name + ".state"}}.dump() + "\n");
@@ -429,10 +687,13 @@ void Trainer::load_checkpoint(const fs::path& dir) {
     throw Error((dir / "metrics.csv").string() + ": has " + std::to_string(rows.size()) + " rows up to step " +
                 std::to_string(step) + ", expected one per step");
 
+  std::vector<std::string> validation_lines = validation_lines_until(dir / "validation.csv", step);
+
   agent_->load(agent_file);
   adam_->first_moments() = std::move(first);
   adam_->second_moments() = std::move(second);
   adam_->set_steps(adam_steps);
+  validation_log_ = std::move(validation_lines);
   metrics_ = std::move(rows);
   step_ = step;
   best_validation_.reset();

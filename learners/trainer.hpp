@@ -1,16 +1,21 @@
 // REINFORCE training of an allocation agent (paper Algorithm 1):
-//   X ~ uniform instances (or sites of a map); logits = agent(X); S ~ policy(logits)
-//   env.step(S, P) -> R0, Rc, degenerate;  R = (λ-1)·z(R0) - λ·Rc
-//   loss = -mean(R · log p(S|X)) [+ λ·mean Rc(P) when Rc is a loss];  Adam step
-// A run lives in one folder: config.json, metrics.csv, curve.svg and
-// checkpoints/ with `latest.json` naming the newest complete checkpoint and
-// `best.agent`, the weights of the lowest validation cost so far.
-// Step t draws its instances from derive_seed(seed, 2t) and its samples from
-// derive_seed(seed, 2t+1), so a resumed run retraces a straight one exactly.
+//   X ~ instances (uniform, clustered or mixed, or sites of a map), K and N per step;
+//   logits = agent(features(X), robot tokens); S samples per instance ~ policy(logits)
+//   env.step(S, P) -> R0, Rc, degenerate;  R = (λ-1)·z(R0) - λ·Rc  (z: the baseline, learners/reward.hpp)
+//   loss = -mean(R · log p(S|X)) [+ λ·mean Rc(P) when Rc is a loss] - β·entropy;  Adam step
+// A run lives in one folder: config.json, metrics.csv, validation.csv (every
+// validation cell), curve.svg and checkpoints/ with `latest.json` naming the
+// newest complete checkpoint and `best.agent`, the weights of the lowest
+// validation cost so far. Every saved agent records what it was trained for.
+// Step t draws its instances from derive_seed(seed, 2t) (and its K and N, when
+// they range, from derive_seed(that, 1)) and its samples from derive_seed(seed, 2t+1),
+// so a resumed run retraces a straight one exactly.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
 #include <optional>
 #include <vector>
 
@@ -30,6 +35,20 @@ struct Evaluation {
   double degenerate_rate = 0.0;  // share of degenerate plans
 };
 
+// One part of the validation set: validation_size fixed instances of one
+// distribution (or the map), K and N. The set is every distribution trained on
+// (mixed: uniform and clustered) × up to 5 K of the range × up to 3 N of the
+// range, each range's ends included; its cost is the mean over the cells.
+struct ValidationCell {
+  std::string distribution;
+  int robots = 0, waypoints = 0;
+};
+
+struct CellEvaluation {
+  ValidationCell cell;
+  Evaluation agent, kmeans;
+};
+
 class Trainer {
  public:
   // Builds the agent (weights from derive_seed(seed, 0)), the training and
@@ -38,11 +57,16 @@ class Trainer {
 
   // One policy update; returns its metrics row (validation left empty).
   MetricsRow train_step();
-  // Greedy decoding of the fixed validation set, and kmeans on the same set.
+  // Greedy decoding of the fixed validation set (the mean over its cells), and kmeans on the same set.
   Evaluation validate();
   const Evaluation& kmeans() const { return kmeans_; }
   // Any allocator on the same validation set, seeded with validation_seed.
   Evaluation evaluate_allocator(Allocator& allocator);
+  const std::vector<ValidationCell>& validation_cells() const { return cells_; }
+  // Per cell, of the last validate(): the agent's and kmeans' evaluations.
+  const std::vector<CellEvaluation>& last_validation() const { return last_validation_; }
+  // What the agent is being trained for (the record its checkpoints carry).
+  const TrainedFor& trained_for() const { return trained_for_; }
 
   // Trains to def.steps inside `dir`, validating, logging and checkpointing
   // as configured; `progress` may be null. With resume, continues from the
@@ -61,17 +85,30 @@ class Trainer {
   void load_checkpoint(const std::filesystem::path& dir);
 
  private:
+  ResetOptions step_shape(std::uint64_t t) const;  // K and N of step t
+  Evaluation evaluate_cells(const std::function<void(TaskAllocationEnv&, const Observation&, Labels&)>& allocate,
+                            std::vector<Evaluation>* per_cell);
+  void write_validation_csv(const std::filesystem::path& dir) const;
+  std::string curve_title() const;
+
   TrainDef def_;
   WorkerPool agent_workers_;  // the agent's forward and backward; declared first, so it outlives the agent
   std::unique_ptr<Agent> agent_;
+  TrainedFor trained_for_;
   std::shared_ptr<const SitePool> sites_;  // the map's sites (training on a scenario), else null
-  TaskAllocationEnv env_, validation_env_;
+  TaskAllocationEnv env_;
+  std::vector<ValidationCell> cells_;
+  std::vector<std::unique_ptr<TaskAllocationEnv>> validation_envs_;  // one per distribution of cells_
+  std::vector<int> cell_env_;                                       // cells_[c] is drawn by validation_envs_[cell_env_[c]]
   std::unique_ptr<Adam> adam_;
   CategoricalPolicy policy_;
   Labels labels_;
   Batch dlogits_, dprobabilities_;
   Eigen::MatrixXd rc_gradient_;
   Evaluation kmeans_;
+  std::vector<Evaluation> kmeans_cells_;
+  std::vector<CellEvaluation> last_validation_;
+  std::vector<std::string> validation_log_;  // validation.csv's rows: every validation of every cell
   int step_ = 0;
   std::vector<MetricsRow> metrics_;
   std::optional<double> best_validation_;
@@ -79,6 +116,9 @@ class Trainer {
 
 // The config.json of a run, and back. Unknown or missing keys: mrta::Error naming the file.
 std::string train_def_json(const TrainDef& def);
+// The run's config.toml: its settings as `mrta train` flags (keys are the flag
+// names), for `mrta train --config FILE` to repeat the run. beta1/beta2 have no flag.
+std::string train_def_toml(const TrainDef& def);
 TrainDef read_train_def(const std::filesystem::path& path);
 
 // The newest checkpoint's agent file of a run folder (checkpoints/latest.json).

@@ -28,10 +28,20 @@ class Allocator {
   // every random choice. The problem must already be validated.
   virtual std::vector<int> allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) = 0;
 
+  // The robots' docks for DepotKind::starts (K×2, unit square, the frame of the
+  // points), given before allocate() or candidates() by callers that have them
+  // (solve(), the trainer's validation). Allocators that cannot see docks ignore
+  // them, the default; a learned agent reads them as its robot tokens.
+  virtual void set_docks(const Points& docks) { (void)docks; }
+
   // `count` candidate allocations for best-of-S decoding. By default: allocate()
   // with seeds derive_seed(seed, i); a learned policy samples from itself instead.
   virtual std::vector<std::vector<int>> candidates(const Points& points, const ProblemDef& problem,
                                                    std::uint64_t seed, int count);
+  // How many views of an instance candidates() looks from, each giving `count`
+  // candidates (an agent with --augment 8: the square's 8 symmetries); solve()
+  // picks among candidates when there is more than one.
+  virtual int views() const { return 1; }
 
   // Allocators that plan while they allocate (search, exact-mtsp) return the
   // whole plan here, scored on the instance's own distances `dist` (waypoints,

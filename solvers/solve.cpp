@@ -1,5 +1,6 @@
 #include "solvers/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "env/error.hpp"
@@ -36,7 +37,9 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
     throw Error(instance.name + ": " + std::to_string(dist.size()) + " distances given for " + std::to_string(nodes) +
                 " nodes");
   Router router(make_planner(def.planner, def.planner_options));
-  const Points unit = def.frame.value_or(Normalisation::fit(instance.waypoints)).apply(instance.waypoints);
+  const Normalisation frame = def.frame.value_or(Normalisation::fit(instance.waypoints));
+  const Points unit = frame.apply(instance.waypoints);
+  allocator.set_docks(def.problem.depot == DepotKind::starts ? frame.apply(instance.starts) : Points(0, 2));
 
   Solution solution;
   const auto start = std::chrono::steady_clock::now();
@@ -45,10 +48,10 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
     solution.plan = std::move(*planned);
     solution.labels = labels_of(solution.plan, instance.size());
     solution.planner = allocator.name();
-  } else if (def.samples > 1) {
+  } else if (def.samples > 1 || allocator.views() > 1) {
     Plan plan;
     bool first = true;
-    for (auto& labels : allocator.candidates(unit, def.problem, def.seed, def.samples)) {
+    for (auto& labels : allocator.candidates(unit, def.problem, def.seed, std::max(def.samples, 1))) {
       router.route(dist, labels, def.problem, def.seed, plan);
       // A valid plan beats any degenerate one; among equals, the lower cost wins.
       const bool better = first || (solution.plan.degenerate && !plan.degenerate) ||

@@ -24,7 +24,8 @@ struct SolveDef {
   ProblemDef problem;
   Metric metric = Metric::euclidean;  // tsplib: the instance's EDGE_WEIGHT_TYPE rounding
   std::uint64_t seed = 0;             // seeds the allocator and the planner
-  int samples = 0;                    // > 1: best of this many candidate allocations (lowest cost, non-degenerate first)
+  int samples = 0;                    // > 1: best of this many candidate allocations (lowest cost, non-degenerate first),
+                                      // per view of an allocator with several (Allocator::views)
   std::optional<SearchBudget> refine;  // then improve the plan by route-to-route search (solvers/mtsp_search.hpp)
   // How the allocator sees the waypoints: fitted to them by default; a map's
   // workspace frame for a scenario, the frame an agent trained on that map saw.

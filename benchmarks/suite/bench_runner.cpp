@@ -15,8 +15,9 @@ class PolicySample final : public Allocator {
  public:
   explicit PolicySample(std::unique_ptr<Agent> agent) : agent_(std::move(agent)) {}
   std::string_view name() const override { return agent_.name(); }
+  void set_docks(const Points& docks) override { agent_.set_docks(docks); }
   std::vector<int> allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) override {
-    return std::move(agent_.candidates(points, problem, seed, 1).front());
+    return agent_.sample(points, problem, seed);
   }
 
  private:

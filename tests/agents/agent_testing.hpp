@@ -6,11 +6,13 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "agents/agent.hpp"
 #include "agents/options.hpp"
 #include "env/batch.hpp"
+#include "env/features.hpp"
 #include "env/rng.hpp"
 
 namespace mrta::test {
@@ -27,6 +29,22 @@ inline Batch random_observation(int m, int n, int f, Pcg64& rng) {
   Batch obs(m, n, f);
   for (Eigen::Index i = 0; i < obs.data.size(); ++i) obs.data.data()[i] = rng.uniform();
   return obs;
+}
+
+// Robot tokens (M, K, G = robot_feature_count()) with uniform entries: a fixed-K
+// agent reads only their K, an agent with robot tokens reads them all.
+inline Batch random_robots(int m, int k, Pcg64& rng) {
+  Batch robots(m, k, robot_feature_count());
+  for (Eigen::Index i = 0; i < robots.data.size(); ++i) robots.data.data()[i] = rng.uniform();
+  return robots;
+}
+
+// An observation and robot tokens for `agent`: its F features per waypoint, K robots.
+struct AgentInput {
+  Batch obs, robots;
+};
+inline AgentInput random_input(const Agent& agent, int m, int n, int k, Pcg64& rng) {
+  return {random_observation(m, n, agent.dims().features, rng), random_robots(m, k, rng)};
 }
 
 inline double weighted_sum(const RowMatrix& y, const RowMatrix& r) { return y.cwiseProduct(r).sum(); }
@@ -50,20 +68,25 @@ inline void expect_gradient(const std::string& what, RowMatrix& x, const RowMatr
     const double down = loss();
     x.data()[i] = saved;
     const double numeric = (up - down) / (2 * h), a = analytic.data()[i];
-    if (!(std::abs(a - numeric) <= rtol * std::max(std::abs(a), std::abs(numeric)) + atol)) {
+    // The difference quotient cannot resolve less than the loss's own rounding,
+    // about ε·|loss| / h: a true zero reads as up to that much.
+    const double resolution = 10 * std::numeric_limits<double>::epsilon() * std::max(std::abs(up), std::abs(down)) / h;
+    if (!(std::abs(a - numeric) <= rtol * std::max(std::abs(a), std::abs(numeric)) + std::max(atol, resolution))) {
       ++failures;
       ADD_FAILURE() << what << " entry " << i << ": analytic " << a << ", finite difference " << numeric;
     }
   }
 }
 
-// Every parameter gradient of `agent` for the loss Σ r ⊙ agent(obs), against
+// Every parameter gradient of `agent` for the loss Σ r ⊙ agent(obs, robots), against
 // central differences.
-inline void expect_agent_gradients(Agent& agent, const Batch& obs, const Batch& r, const std::string& what,
+inline void expect_agent_gradients(Agent& agent, const AgentInput& in, const Batch& r, const std::string& what,
                                    double atol = 1e-8) {
-  auto loss = [&] { return weighted_sum(agent.forward(obs).data, r.data); };
+  auto loss = [&] { return weighted_sum(agent.forward(in.obs, in.robots).data, r.data); };
   agent.zero_grad();
-  agent.forward(obs);
+  // A sum of many terms rounds by about ε·Σ|terms|, however small the sum: the floor of what a difference resolves.
+  const double magnitude = agent.forward(in.obs, in.robots).data.cwiseProduct(r.data).cwiseAbs().sum();
+  atol = std::max(atol, 10 * std::numeric_limits<double>::epsilon() * magnitude / 1e-6);
   agent.backward(r);
   for (const ParamRef& p : agent.parameters()) {
     const RowMatrix analytic = *p.grad;
@@ -77,6 +100,8 @@ inline AgentOptions small_options(const std::string& agent) {
   if (agent == "mlp") return {{"hidden", "6"}, {"layers", "2"}};
   if (agent == "moe") return {{"experts", "3"}, {"hidden", "5"}, {"expert_layers", "3"}};
   if (agent == "attention") return {{"dim", "4"}, {"heads", "2"}, {"layers", "2"}, {"ff", "5"}};
+  if (agent == "fleet")
+    return {{"dim", "4"}, {"heads", "2"}, {"layers", "1"}, {"robot_layers", "2"}, {"ff", "5"}, {"harmonics", "2"}};
   return {};
 }
 

@@ -32,10 +32,10 @@ TEST_P(AgentContract, GradientsOfEveryParameterMatchFiniteDifferences) {
     // Off the initialisation: zero biases put a waypoint whose units are all
     // dead exactly on the next ReLU's kink, where central differences halve the slope.
     for (const ParamRef& p : agent->parameters()) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
-    const Batch obs = test::random_observation(2, 4, 2, rng);
+    const auto in = test::random_input(*agent, 2, 4, 3, rng);
     Batch r(2, 4, 3);
     r.data = test::random_matrix(8, 3, rng);
-    test::expect_agent_gradients(*agent, obs, r, "seed " + std::to_string(seed) + ": ");
+    test::expect_agent_gradients(*agent, in, r, "seed " + std::to_string(seed) + ": ");
   }
 }
 
@@ -44,23 +44,23 @@ TEST_P(AgentContract, GradientsMatchFiniteDifferencesAcrossRowChunks) {
   const auto agent = make(3, 4);
   Pcg64 rng(104);
   for (const ParamRef& p : agent->parameters()) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
-  const Batch obs = test::random_observation(3, 100, 2, rng);
-  ASSERT_GT(obs.data.rows(), row_chunk);
+  const auto in = test::random_input(*agent, 3, 100, 3, rng);
+  ASSERT_GT(in.obs.data.rows(), row_chunk);
   Batch r(3, 100, 3);
   r.data = test::random_matrix(300, 3, rng);
-  test::expect_agent_gradients(*agent, obs, r, "", 1e-7);  // 300 rows summed
+  test::expect_agent_gradients(*agent, in, r, "", 1e-7);  // 300 rows summed
 }
 
 TEST_P(AgentContract, SameBitsWithoutAPoolAndOnAnyNumberOfThreads) {
   // Default sizes: several row chunks and several column blocks per layer.
   Pcg64 rng(7);
-  const Batch obs = test::random_observation(5, 90, 2, rng);
+  const auto in = test::random_input(*make_agent(GetParam(), {2, 4}), 5, 90, 4, rng);
   Batch r(5, 90, 4);
   r.data = test::random_matrix(450, 4, rng);
   auto run = [&](WorkerPool* pool) {
     auto agent = make_agent(GetParam(), {2, 4}, {}, 11);
     agent->set_workers(pool);
-    std::vector<RowMatrix> out{agent->forward(obs).data};
+    std::vector<RowMatrix> out{agent->forward(in.obs, in.robots).data};
     agent->backward(r);
     for (const ParamRef& p : agent->parameters()) out.push_back(*p.grad);
     return out;
@@ -96,7 +96,8 @@ TEST_P(AgentContract, LogitsHaveShapeMNKForAnyBatch) {
     Pcg64 rng(robots);
     for (int m : {1, 2, 5})
       for (int n : {1, 7, 50}) {
-        const Batch& logits = agent->forward(test::random_observation(m, n, 2, rng));
+        const auto in = test::random_input(*agent, m, n, robots, rng);
+        const Batch& logits = agent->forward(in.obs, in.robots);
         EXPECT_EQ(logits.m, m);
         EXPECT_EQ(logits.n, n);
         EXPECT_EQ(logits.c, robots);
@@ -109,25 +110,26 @@ TEST_P(AgentContract, LogitsHaveShapeMNKForAnyBatch) {
 
 TEST_P(AgentContract, SameSeedSameAgentOtherSeedOtherAgent) {
   Pcg64 rng(3);
-  const Batch obs = test::random_observation(3, 10, 2, rng);
-  const RowMatrix a = make(4, 42)->forward(obs).data;
-  EXPECT_EQ(make(4, 42)->forward(obs).data, a);
-  EXPECT_NE(make(4, 43)->forward(obs).data, a);
+  const auto in = test::random_input(*make(4, 42), 3, 10, 4, rng);
+  const RowMatrix a = make(4, 42)->forward(in.obs, in.robots).data;
+  EXPECT_EQ(make(4, 42)->forward(in.obs, in.robots).data, a);
+  EXPECT_NE(make(4, 43)->forward(in.obs, in.robots).data, a);
 }
 
 TEST_P(AgentContract, BackwardAccumulatesAtTheCachedInputAndZeroGradClears) {
   const auto agent = make(3, 5);
   Pcg64 rng(9);
-  Batch obs = test::random_observation(2, 6, 2, rng);
+  auto in = test::random_input(*agent, 2, 6, 3, rng);
   Batch r(2, 6, 3);
   r.data = test::random_matrix(12, 3, rng);
   agent->zero_grad();
-  agent->forward(obs);
+  agent->forward(in.obs, in.robots);
   agent->backward(r);
   std::vector<RowMatrix> once;
   for (const ParamRef& p : agent->parameters()) once.push_back(*p.grad);
 
-  obs.data.setConstant(0.5);  // forward kept its own copy: backward must not see this
+  in.obs.data.setConstant(0.5);  // forward kept its own copies: backward must not see these
+  in.robots.data.setConstant(0.5);
   agent->backward(r);
   std::size_t i = 0;
   for (const ParamRef& p : agent->parameters()) EXPECT_TRUE(p.grad->isApprox(2 * once[i++])) << p.name;
@@ -139,48 +141,65 @@ TEST_P(AgentContract, BackwardAccumulatesAtTheCachedInputAndZeroGradClears) {
 TEST_P(AgentContract, ReusesItsBuffersForAFixedShape) {
   const auto agent = make(3, 2);
   Pcg64 rng(4);
-  const Batch a = test::random_observation(4, 20, 2, rng), b = test::random_observation(4, 20, 2, rng);
+  const auto a = test::random_input(*agent, 4, 20, 3, rng), b = test::random_input(*agent, 4, 20, 3, rng);
   Batch r(4, 20, 3);
   r.data = test::random_matrix(80, 3, rng);
-  const Batch& first = agent->forward(a);
+  const Batch& first = agent->forward(a.obs, a.robots);
   const double* storage = first.data.data();
   agent->backward(r);
-  EXPECT_EQ(agent->forward(b).data.data(), storage);
-  EXPECT_EQ(&agent->forward(a), &first);
+  EXPECT_EQ(agent->forward(b.obs, b.robots).data.data(), storage);
+  EXPECT_EQ(&agent->forward(a.obs, a.robots), &first);
 }
 
 TEST_P(AgentContract, ShapeMistakesAreErrors) {
   const auto agent = make(3, 1);
+  const int f = agent->dims().features;
+  Pcg64 rng(2);
+  const Batch robots = test::random_robots(1, 3, rng);
   Batch r(1, 4, 3);
   EXPECT_THROW(agent->backward(r), Error);  // no forward yet
-  EXPECT_THROW(agent->forward(Batch(1, 4, 3)), Error);  // three features, agent takes two
-  Batch inconsistent(1, 4, 2);
+  EXPECT_THROW(agent->forward(Batch(1, 4, f + 1), robots), Error);  // one feature too many
+  Batch inconsistent(1, 4, f);
   inconsistent.n = 5;
-  EXPECT_THROW(agent->forward(inconsistent), Error);
-  agent->forward(Batch(1, 4, 2));
+  EXPECT_THROW(agent->forward(inconsistent, robots), Error);
+  EXPECT_THROW(agent->forward(Batch(2, 4, f), robots), Error);  // tokens for one instance, observations for two
+  agent->forward(Batch(1, 4, f), robots);
   EXPECT_THROW(agent->backward(Batch(1, 4, 2)), Error);
   EXPECT_THROW(agent->backward(Batch(1, 5, 3)), Error);
   EXPECT_NO_THROW(agent->backward(r));
+  if (agent->any_robots()) {
+    EXPECT_THROW(agent->forward(Batch(1, 4, f)), Error);  // no tokens: how many robots?
+    EXPECT_THROW(agent->forward(Batch(1, 4, f), Batch(1, 3, 2)), Error);  // tokens of the wrong width
+  } else {
+    EXPECT_THROW(agent->forward(Batch(1, 4, f), test::random_robots(1, 4, rng)), Error);  // four robots, built for three
+  }
 }
 
 TEST_P(AgentContract, SaveLoadRoundTripGivesIdenticalLogits) {
   const auto dir = test::scratch_dir("agent-contract-" + GetParam());
   const auto file = dir / "agent.ckpt";
   Pcg64 rng(8);
-  const Batch obs = test::random_observation(3, 9, 2, rng);
   const auto saved = make(4, 21);
+  const auto in = test::random_input(*saved, 3, 9, 4, rng);
+  TrainedFor record;
+  record.robots_min = record.robots_max = 4;
+  saved->set_trained_for(record);
   saved->save(file);
-  const RowMatrix expected = saved->forward(obs).data;
+  const RowMatrix expected = saved->forward(in.obs, in.robots).data;
 
   const auto other = make(4, 22);
-  ASSERT_NE(other->forward(obs).data, expected);
+  ASSERT_NE(other->forward(in.obs, in.robots).data, expected);
   other->load(file);
-  EXPECT_EQ(other->forward(obs).data, expected);
+  EXPECT_EQ(other->forward(in.obs, in.robots).data, expected);
+  EXPECT_FALSE(other->trained_for());  // load() replaces weights, not the record
 
   const auto loaded = load_agent(file);
   EXPECT_EQ(loaded->name(), GetParam());
   EXPECT_EQ(loaded->options(), saved->options());
-  EXPECT_EQ(loaded->forward(obs).data, expected);
+  EXPECT_EQ(loaded->dims().robots, saved->dims().robots);
+  ASSERT_TRUE(loaded->trained_for());
+  EXPECT_EQ(*loaded->trained_for(), record);
+  EXPECT_EQ(loaded->forward(in.obs, in.robots).data, expected);
   std::filesystem::remove_all(dir);
 }
 

@@ -14,7 +14,7 @@
 #include "agents/checkpoint.hpp"
 #include "agents/log_softmax.hpp"
 #include "agents/registry.hpp"
-#include "agents/self_attention.hpp"
+#include "agents/multi_head_attention.hpp"
 #include "env/error.hpp"
 #include "test_support.hpp"
 
@@ -45,7 +45,7 @@ void check_every_parameter(Agent& agent, const std::string& what, const std::fun
 
 TEST(AttentionAgent, DefaultsAndParameterLayout) {
   EXPECT_EQ(make_agent("attention", {2, 3})->options(),
-            (AgentOptions{{"dim", "64"}, {"heads", "4"}, {"layers", "2"}, {"ff", "128"}, {"norm", "pre"}}));
+            (AgentOptions{{"dim", "64"}, {"features", "xy"}, {"heads", "4"}, {"layers", "2"}, {"ff", "128"}, {"norm", "pre"}}));
   // The layout without the layer norms' gains and biases.
   const auto agent = make_agent("attention", {2, 3}, {{"norm", "none"}});
   std::vector<std::string> names;
@@ -142,7 +142,7 @@ TEST(AttentionAgent, GradientOfAPolicyLossThroughTheLogitsMatchesFiniteDifferenc
 TEST(SelfAttention, InputAndParameterGradientsMatchFiniteDifferences) {
   for (const auto& [dim, heads, m, n] : std::vector<std::array<int, 4>>{{4, 2, 2, 3}, {6, 3, 1, 5}, {3, 1, 3, 1}}) {
     Pcg64 rng(static_cast<std::uint64_t>(dim * 100 + n));
-    SelfAttention attention(dim, heads, rng);
+    MultiHeadAttention attention(dim, heads, rng);
     const auto params = attention.parameters("attention");
     for (const ParamRef& p : params) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
     RowMatrix x = test::random_matrix(m * n, dim, rng);
@@ -172,7 +172,7 @@ TEST(SelfAttention, InputAndParameterGradientsMatchFiniteDifferences) {
 
 TEST(SelfAttention, WeightsAreAProbabilityRowPerTokenHeadAndInstance) {
   Pcg64 rng(3);
-  SelfAttention attention(8, 4, rng);
+  MultiHeadAttention attention(8, 4, rng);
   const RowMatrix x = test::random_matrix(3 * 5, 8, rng);
   RowMatrix y;
   attention.forward(x, 5, y);

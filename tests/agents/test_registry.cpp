@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "agents/registry.hpp"
+#include "env/features.hpp"
 #include "env/error.hpp"
 #include "test_support.hpp"
 
@@ -41,19 +42,35 @@ TEST(AgentRegistry, UnknownOrMalformedOptionsAreErrorsNamingThem) {
 }
 
 TEST(AgentRegistry, BadDimsAreErrors) {
-  for (const AgentDims dims : {AgentDims{0, 3}, AgentDims{2, 0}, AgentDims{2, -1}, AgentDims{2, max_robots + 1}}) {
-    const std::string message = test::error_of([&] { make_agent("mlp", dims); });
-    EXPECT_NE(message.find("robots=" + std::to_string(dims.robots)), std::string::npos) << message;
+  // linear has no `features` option, so its F is the caller's.
+  for (const AgentDims dims : {AgentDims{0, 3}, AgentDims{2, 0}, AgentDims{2, -1}, AgentDims{2, max_robots + 1},
+                               AgentDims{max_features + 1, 3}}) {
+    const std::string message = test::error_of([&] { make_agent("linear", dims); });
+    EXPECT_NE(message.find("features=" + std::to_string(dims.features) + ", robots=" + std::to_string(dims.robots)),
+              std::string::npos)
+        << message;
   }
+}
+
+TEST(AgentRegistry, TheFeaturesOptionSetsFAndAnyKAgentsTakeNoFixedK) {
+  EXPECT_EQ(make_agent("mlp", {5, 3})->dims().features, 2);  // xy, whatever the caller said
+  EXPECT_EQ(make_agent("mlp", {2, 3}, {{"features", "relative"}})->dims().features, feature_count(WaypointLayout::relative));
+  EXPECT_NE(test::error_of([] { make_agent("mlp", {2, 3}, {{"features", "polar"}}); }).find("polar"), std::string::npos);
+  const auto fleet = make_agent("fleet", {2, 3});
+  EXPECT_TRUE(fleet->any_robots());
+  EXPECT_EQ(fleet->dims().robots, 0);
+  EXPECT_EQ(fleet->dims().robot_features, robot_feature_count());
+  EXPECT_EQ(fleet->waypoint_layout(), WaypointLayout::relative);
+  EXPECT_EQ(make_agent("moe", {2, 3})->dims().robot_features, 0);
 }
 
 TEST(AgentRegistry, EveryAgentBuildsWithItsDefaultsAndRecordsThem) {
   for (const auto& name : agent_names()) {
     const auto agent = make_agent(name, {2, 4});
-    EXPECT_EQ(agent->name(), name);
-    EXPECT_EQ(agent->dims().features, 2);
-    EXPECT_EQ(agent->dims().robots, 4);
     const AgentSpec& spec = agent_spec(name);
+    EXPECT_EQ(agent->name(), name);
+    EXPECT_EQ(agent->dims().features, feature_count(agent->waypoint_layout()));
+    EXPECT_EQ(agent->dims().robots, spec.any_robots ? 0 : 4);
     ASSERT_EQ(agent->options().size(), spec.options.size()) << name;
     for (const OptionSpec& option : spec.options)
       EXPECT_EQ(agent->options().at(std::string(option.key)), option.default_value) << name;
