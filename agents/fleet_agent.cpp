@@ -226,7 +226,7 @@ class FleetAgent final : public Agent {
 
 extern const AgentSpec fleet_agent{
     "fleet",
-    "any K: waypoint and robot tokens attend to each other; logit(n, k) = <waypoint n, robot k> (robots on a circle code)",
+    "waypoint and robot tokens attend to each other; logit(n, k) = <waypoint n, robot k> (robots on a circle code)",
     fleet_options, &construct_agent<FleetAgent>, /*any_robots=*/true, /*robot_tokens=*/true};
 
 }  // namespace mrta

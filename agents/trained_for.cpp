@@ -94,9 +94,6 @@ FitCheck check_fit(const TrainedFor& r, const ProblemDef& problem, int waypoints
   if (waypoints < r.waypoints_min || waypoints > r.waypoints_max)
     fit.warnings.push_back(fmt::format("trained on N {}, the problem has N = {}", range(r.waypoints_min, r.waypoints_max),
                                        waypoints));
-  if (problem.min_per_robot != r.min_per_robot)
-    fit.warnings.push_back(fmt::format("trained with min_per_robot {}, the problem asks for {}", r.min_per_robot,
-                                       problem.min_per_robot));
   return fit;
 }
 

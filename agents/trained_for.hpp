@@ -1,8 +1,9 @@
 // What a model was trained on: recorded in its checkpoint ("trained" in the
 // header, agents/checkpoint.hpp), so that a model is not run, silently, on a
 // problem it has never seen. check_fit says what does not fit: a depot kind
-// or a K it was not trained for is an error (the CLI's --force overrides it);
-// another objective, N, distribution or min_per_robot is a warning.
+// (or a K) it was not trained for is an error (the CLI's --force overrides it);
+// another objective, open or closed tours, or N is a warning. min_per_robot is
+// not checked: inference repairs every allocation to meet it.
 #pragma once
 
 #include <string>

@@ -16,6 +16,7 @@
 #include "benchmarks/suite/suites.hpp"
 #include "cli/bar_chart.hpp"
 #include "cli/commands.hpp"
+#include "cli/config_file.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 
@@ -35,6 +36,7 @@ struct BenchArgs {
   int search_runs = 3;
   int threads = 0;
   std::string out = "bench-results";
+  std::string config;
   bool quiet = false;
 };
 
@@ -97,8 +99,10 @@ void add_bench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Folder for <suite>.csv and <suite>.md")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+  add_config_option(*cmd, args->config);
 
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
+    apply_config_file(*cmd, args->config);
     bench::SuiteDef def;
     def.repetitions = args->repetitions;
     def.tsplib = tsplib_dir(*args);

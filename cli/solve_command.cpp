@@ -19,6 +19,7 @@
 #include "env/rollout/grid.hpp"
 #include "env/rollout/map_sites.hpp"
 #include "env/rollout/rollout.hpp"
+#include "agents/checkpoint.hpp"
 #include "learners/agent_allocator.hpp"
 #include "solvers/allocator.hpp"
 #include "solvers/search_allocator.hpp"
@@ -37,6 +38,8 @@ struct SolveArgs {
   std::string allocator = "kmeans";
   std::string agent;
   int samples = 0;
+  int augment = 1;     // --augment: views of the unit square an agent allocates from
+  bool force = false;  // --force: run a model on a problem it was not trained for
   std::string planner = std::string(default_planner);
   std::string objective = "sum";
   int min_per_robot = ProblemDef{}.min_per_robot;
@@ -118,15 +121,40 @@ nlohmann::json to_json(const Instance& instance, const SolveDef& def, const Solv
           {"seconds", s.seconds}};
 }
 
-void print_summary(const Instance& instance, const SolveDef& def, const Solution& s) {
-  std::cout << fmt::format("{}: {} waypoints, {} robots, {} + {}: cost {:.2f} ({} objective) in {:.3f} ms\n",
-                           instance.name, instance.size(), def.problem.robots, def.allocator, s.planner,
-                           s.plan.cost, to_string(def.problem.objective), s.seconds * 1e3);
+// What produced the plan: the allocator and the planner that ordered its tours (one name when
+// the allocator planned them itself), then the refinement.
+std::string method_of(const SolveDef& def, const SolveArgs& args, const Solution& s) {
+  std::string method = s.planner == def.allocator ? def.allocator : def.allocator + " + " + s.planner;
+  if (def.refine) method += " + refine " + args.refine;
+  return method;
+}
+
+void print_summary(const Instance& instance, const SolveDef& def, const SolveArgs& args, const Solution& s) {
+  std::cout << fmt::format("{}: {} waypoints, {} robots, {}: cost {:.2f} ({} objective) in {:.3f} ms\n",
+                           instance.name, instance.size(), def.problem.robots, method_of(def, args, s), s.plan.cost,
+                           to_string(def.problem.objective), s.seconds * 1e3);
   for (std::size_t k = 0; k < s.plan.routes.size(); ++k)
     std::cout << fmt::format("  robot {}: {:4} waypoints, length {:.2f}\n", k, s.plan.routes[k].size(),
                              s.plan.route_lengths[k]);
   if (s.plan.degenerate)
     std::cout << fmt::format("  degenerate: a robot has fewer than {} waypoints\n", def.problem.min_per_robot);
+}
+
+// "moe-n100-k3 allocates to 3 robots, not 4; shipped models for 4 robots: moe-n50-k4, moe-n100-k4".
+std::string wrong_k_message(const std::string& spec, const Agent& agent, int robots) {
+  std::string others;
+  for (const auto& model : shipped_models(default_models_dir())) {
+    const auto candidate = load_agent(model);
+    const bool fits = candidate->any_robots()
+                          ? !candidate->trained_for() || (candidate->trained_for()->robots_min <= robots &&
+                                                          robots <= candidate->trained_for()->robots_max)
+                          : candidate->dims().robots == robots;
+    if (fits) others += (others.empty() ? "" : ", ") + model.stem().string();
+  }
+  return fmt::format("{} ({}) allocates to {} robots, not {}; {}", spec, agent.name(), agent.dims().robots, robots,
+                     others.empty() ? "no shipped model takes that many (train one: mrta train --robots " +
+                                          std::to_string(robots) + ")"
+                                    : "shipped models for " + std::to_string(robots) + " robots: " + others);
 }
 
 }  // namespace
@@ -150,6 +178,13 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--samples", args->samples, "Best of S candidate allocations: samples of the agent's policy, or reseeded baselines")
       ->check(CLI::NonNegativeNumber);
   cmd->get_option("--allocator")->excludes(agent);
+  cmd->add_option("--augment", args->augment,
+                  "With --agent: also allocate from the unit square's 8 symmetries (8) and keep the best plan")
+      ->needs(agent)
+      ->check(CLI::IsMember({1, 8}));
+  cmd->add_flag("--force", args->force,
+                "With --agent: run a model on a problem it was not trained for (another depot kind, a K outside its range)")
+      ->needs(agent);
   cmd->add_option("--planner", args->planner, "TSP planner (see `mrta planners`)")->capture_default_str();
   cmd->add_option("--objective", args->objective, "sum (total length) or max (makespan)")->capture_default_str();
   cmd->add_option("--min-per-robot", args->min_per_robot, "Fewer waypoints than this on a robot is degenerate")
@@ -196,6 +231,16 @@ void add_solve(CLI::App& app) {
         throw Error(fmt::format("{}: --robots {} but the scenario has {} robots", args->scenario_file, args->robots, robots));
       args->robots = robots;
     }
+    // A model built for one K sets K when --robots is not given.
+    std::unique_ptr<Agent> agent;
+    if (!args->agent.empty()) {
+      std::filesystem::path loaded;
+      agent = resolve_agent(args->agent, default_models_dir(), &loaded);
+      if (std::filesystem::is_directory(args->agent)) std::cerr << "mrta: using " << loaded.string() << "\n";
+      if (!agent->any_robots() && cmd->count("--robots") == 0 && !scenario) args->robots = agent->dims().robots;
+      if (!agent->any_robots() && args->robots != agent->dims().robots)
+        throw Error(wrong_k_message(args->agent, *agent, args->robots));
+    }
     const Instance instance = load_or_generate(*args, scenario);
     SolveDef def;
     def.allocator = args->allocator;
@@ -224,10 +269,12 @@ void add_solve(CLI::App& app) {
       return grid_dist ? solve(instance, def, allocator, *grid_dist) : solve(instance, def, allocator);
     };
     Solution solution;
-    if (!args->agent.empty()) {
-      AgentAllocator allocator(resolve_agent(args->agent, default_models_dir()));
+    if (agent) {
+      AgentAllocator allocator(std::move(agent), {args->augment, args->force});
       def.allocator = args->agent;
       solution = run(allocator);
+      for (const auto& warning : allocator.warnings())
+        std::cerr << "mrta: warning: " << args->agent << " was " << warning << "\n";
     } else if (!args->search_budget.empty()) {
       SearchAllocator allocator(parse_search_budget(args->search_budget));
       solution = run(allocator);
@@ -236,15 +283,14 @@ void add_solve(CLI::App& app) {
     }
 
     if (!args->plot.empty()) {
-      const std::string title = fmt::format("{}: {}{} + {}, K={}, {} {:.2f}", instance.name, def.allocator,
-                                            def.refine ? " + refine" : "", solution.planner,
+      const std::string title = fmt::format("{}: {}, K={}, {} {:.2f}", instance.name, method_of(def, *args, solution),
                                             def.problem.robots, to_string(def.problem.objective), solution.plan.cost);
       write_file_atomically(args->plot, route_map_svg(instance, def.problem, solution.plan, title));
     }
     if (args->json)
       std::cout << to_json(instance, def, *args, solution).dump() << "\n";
     else
-      print_summary(instance, def, solution);
+      print_summary(instance, def, *args, solution);
   });
 }
 

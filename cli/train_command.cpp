@@ -13,6 +13,7 @@
 
 #include "agents/options.hpp"
 #include "cli/commands.hpp"
+#include "cli/config_file.hpp"
 #include "env/error.hpp"
 #include "learners/trainer.hpp"
 #include "solvers/allocator.hpp"
@@ -32,6 +33,7 @@ struct TrainArgs {
   std::string distribution = "uniform";
   std::string baseline = "batch";
   std::string out;
+  std::string config;
   bool resume = false;
   bool quiet = false;
 };
@@ -147,8 +149,7 @@ void add_train(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   TrainDef& d = args->def;
   auto* cmd = app.add_subcommand("train", "Train an allocation agent with REINFORCE on seeded instances, or on one map");
-  cmd->set_config("--config", "", "Read flags from this TOML file (a run folder's config.toml repeats its run); "
-                                  "flags on the command line override it");
+  add_config_option(*cmd, args->config);  // a run folder's config.toml repeats its run
   cmd->add_option("--agent", d.agent, "Agent to train (see `mrta agents`)")->capture_default_str();
   cmd->add_option("--agent-option", args->agent_options, "Agent option key=value (repeatable), e.g. hidden=64");
   cmd->add_option("--waypoints,-n", args->waypoints, "Waypoints N per training instance, or MIN:MAX drawn per step")
@@ -210,12 +211,13 @@ void add_train(CLI::App& app) {
   cmd->add_flag("--from-starts", d.from_starts,
                 "With --scenario: tours leave from and return to the robots' docks (one robot per dock)")
       ->needs(scenario);
-  cmd->add_option("--out", args->out, "Run folder: config.json, config.toml, metrics.csv, validation.csv, curve.svg, checkpoints/")
-      ->required();
+  cmd->add_option("--out", args->out, "Run folder: config.json, config.toml, metrics.csv, validation.csv, curve.svg, checkpoints/");
   cmd->add_flag("--resume", args->resume, "Continue the run in --out from its newest checkpoint");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
 
   cmd->callback([args, cmd] {
+    apply_config_file(*cmd, args->config);
+    if (args->out.empty()) throw Error("train: --out DIR is required (the run folder)");
     TrainDef def;
     if (args->resume) {
       // A resumed run keeps its recorded settings; only the length and the threads are new.

@@ -75,8 +75,9 @@ std::string_view to_string(Distribution distribution) {
   return "uniform";
 }
 
-Points draw_points(Distribution distribution, int n, Pcg64& rng) {
+Points draw_points(Distribution distribution, int n, Pcg64& rng, Distribution* drawn) {
   if (distribution == Distribution::mixed) distribution = rng.uniform() < 0.5 ? Distribution::clustered : Distribution::uniform;
+  if (drawn) *drawn = distribution;
   if (distribution == Distribution::uniform) return uniform_points(n, rng);
   // 2..8 blobs: from two tight groups to nearly uniform coverage.
   const int clusters = 2 + static_cast<int>(rng.below(7));

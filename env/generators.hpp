@@ -41,7 +41,8 @@ Distribution parse_distribution(std::string_view name);  // "uniform" | "cluster
 std::string_view to_string(Distribution distribution);
 
 // n waypoints of one instance drawn from `distribution` on `rng`'s stream.
-// For uniform, exactly uniform_points(n, rng).
-Points draw_points(Distribution distribution, int n, Pcg64& rng);
+// For uniform, exactly uniform_points(n, rng). `drawn` (if given) receives what
+// was drawn: uniform or clustered, the coin's side for mixed.
+Points draw_points(Distribution distribution, int n, Pcg64& rng, Distribution* drawn = nullptr);
 
 }  // namespace mrta

@@ -140,8 +140,9 @@ const Observation& TaskAllocationEnv::reset(std::uint64_t seed, const ResetOptio
         instance.starts = def_.sites->starts;
         continue;
       }
-      instance.name = std::string(to_string(def_.distribution)) + "-s" + std::to_string(seed) + "-" + std::to_string(m);
-      instance.waypoints = draw_points(def_.distribution, n, rng);
+      Distribution drawn = def_.distribution;
+      instance.waypoints = draw_points(def_.distribution, n, rng, &drawn);
+      instance.name = std::string(to_string(drawn)) + "-s" + std::to_string(seed) + "-" + std::to_string(m);
       // Docks share the generated waypoints' frame and are normalised with them.
       instance.starts = def_.random_starts ? uniform_points(problem_.robots, rng) : def_.starts;
     }

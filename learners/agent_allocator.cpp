@@ -98,6 +98,11 @@ std::vector<std::vector<int>> AgentAllocator::candidates(const Points& points, c
   return result;
 }
 
+bool fits_problem(const Agent& agent, const ProblemDef& problem, int waypoints) {
+  if (!agent.any_robots() && agent.dims().robots != problem.robots) return false;
+  return !agent.trained_for() || check_fit(*agent.trained_for(), problem, waypoints).errors.empty();
+}
+
 std::filesystem::path default_models_dir() {
   if (const char* env = std::getenv("MRTA_MODELS"); env && *env) return env;
   return MRTA_DEFAULT_MODELS;

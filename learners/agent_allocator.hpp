@@ -67,6 +67,10 @@ class AgentAllocator final : public Allocator {
 std::unique_ptr<Agent> resolve_agent(const std::string& spec, const std::filesystem::path& models_dir,
                                      std::filesystem::path* loaded = nullptr);
 
+// Whether `agent` may be asked for `problem` on `waypoints` waypoints without
+// --force: its K (a fixed-K agent), and its training record's depot kind and K range.
+bool fits_problem(const Agent& agent, const ProblemDef& problem, int waypoints);
+
 // MRTA_MODELS if set, else the models/ folder of the source tree this was built from.
 std::filesystem::path default_models_dir();
 

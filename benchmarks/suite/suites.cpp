@@ -69,19 +69,29 @@ ProblemDef problem_of(int robots, Objective objective, bool shared_depot) {
   return problem;
 }
 
-int robots_of_agent(const std::string& spec) { return resolve_agent(spec, default_models_dir())->dims().robots; }
+// Whether the agent behind `spec` can be asked for `problem` on N waypoints without --force.
+bool agent_fits(const std::string& spec, const ProblemDef& problem, int waypoints) {
+  return fits_problem(*resolve_agent(spec, default_models_dir()), problem, waypoints);
+}
 
-// The agents for a cell with K robots: shipped moe models trained at each of
-// `trained_at` waypoints (when present), then the user's agents of that K.
-std::vector<std::string> agents_for(const SuiteDef& def, int robots, const std::vector<int>& trained_at) {
+// The agents for a cell: the shipped moe models trained at each of `trained_at`
+// waypoints for its K and the shipped models for any K, where their training
+// fits the cell, then the user's agents that fit it.
+std::vector<std::string> agents_for(const SuiteDef& def, const ProblemDef& problem, int waypoints,
+                                    const std::vector<int>& trained_at) {
   std::vector<std::string> specs;
-  if (def.shipped)
+  if (def.shipped) {
     for (int n : trained_at) {
-      const std::string name = fmt::format("moe-n{}-k{}", n, robots);
-      if (std::filesystem::exists(default_models_dir() / (name + ".agent"))) specs.push_back(name);
+      const std::string name = fmt::format("moe-n{}-k{}", n, problem.robots);
+      if (std::filesystem::exists(default_models_dir() / (name + ".agent")) && agent_fits(name, problem, waypoints))
+        specs.push_back(name);
     }
+    for (const auto& model : shipped_models(default_models_dir()))
+      if (!model.stem().string().starts_with("moe-") && agent_fits(model.string(), problem, waypoints))
+        specs.push_back(model.stem().string());
+  }
   for (const auto& spec : def.agents)
-    if (robots_of_agent(spec) == robots) specs.push_back(spec);
+    if (agent_fits(spec, problem, waypoints)) specs.push_back(spec);
   return specs;
 }
 
@@ -118,7 +128,7 @@ std::vector<CellPlan> paper_plans(const SuiteDef& def) {
     for (const auto& name : instances) {
       CellPlan plan;
       plan.cell = fixed_cell("paper", tsplib_instance(def, name), problem_of(k, Objective::sum, false), Metric::euclidean);
-      plan.methods = methods_for(def, agents_for(def, k, {100}), true);
+      plan.methods = methods_for(def, agents_for(def, plan.cell.problem, plan.cell.waypoints, {100}), true);
       plan.repetitions = repetitions_or(def, 65);
       plan.reference_name = "CPLEX";
       plan.reference_cost = paper_cplex(name, k);
@@ -133,7 +143,7 @@ std::vector<CellPlan> paper_plans(const SuiteDef& def) {
   for (auto [n, k] : timing) {
     CellPlan plan;
     plan.cell = uniform_cell("paper-timing", n, problem_of(k, Objective::sum, false));
-    plan.methods = methods_for(def, agents_for(def, k, {50}), false);
+    plan.methods = methods_for(def, agents_for(def, plan.cell.problem, n, {50}), false);
     plan.repetitions = repetitions_or(def, 65);
     plan.search_reference = false;
     plan.single_thread = true;
@@ -150,7 +160,7 @@ std::vector<CellPlan> generalisation_plans(const SuiteDef& def) {
     CellPlan plan;
     plan.cell = uniform_cell("generalisation", n, problem_of(3, Objective::sum, false));
     plan.methods.push_back(allocator_method("kmeans", "kmeans"));
-    for (const auto& spec : agents_for(def, 3, {50, 100}))
+    for (const auto& spec : agents_for(def, plan.cell.problem, n, {50, 100}))
       plan.methods.push_back(agent_method(agent_label(spec) + " (greedy)", spec, false));
     plan.repetitions = repetitions_or(def, 20);
     plans.push_back(std::move(plan));
@@ -167,7 +177,7 @@ std::vector<CellPlan> minmax_plans(const SuiteDef& def) {
     for (int k : fleet) {
       CellPlan plan;
       plan.cell = fixed_cell("minmax", tsplib_instance(def, name), problem_of(k, Objective::max, true), Metric::euclidean);
-      plan.methods = methods_for(def, agents_for(def, k, {50}), true);
+      plan.methods = methods_for(def, agents_for(def, plan.cell.problem, plan.cell.waypoints, {50}), true);
       plan.repetitions = repetitions_or(def, 65);
       plan.reference_name = "best known";
       plan.reference_cost = minmax_best_known(name, k);
@@ -180,7 +190,7 @@ std::vector<CellPlan> minmax_plans(const SuiteDef& def) {
       CellPlan plan;
       plan.cell = fixed_cell("minmax-free", tsplib_instance(def, name), problem_of(k, Objective::max, false),
                              Metric::euclidean);
-      plan.methods = methods_for(def, agents_for(def, k, {100}), true);
+      plan.methods = methods_for(def, agents_for(def, plan.cell.problem, plan.cell.waypoints, {100}), true);
       plan.repetitions = repetitions_or(def, 65);
       plans.push_back(std::move(plan));
     }
@@ -195,7 +205,7 @@ std::vector<CellPlan> classic_plans(const SuiteDef& def) {
     for (const auto& name : instances) {
       CellPlan plan;
       plan.cell = fixed_cell("classic", tsplib_instance(def, name), problem_of(k, Objective::sum, true), Metric::tsplib);
-      plan.methods = methods_for(def, agents_for(def, k, {100}), true);
+      plan.methods = methods_for(def, agents_for(def, plan.cell.problem, plan.cell.waypoints, {100}), true);
       plan.repetitions = repetitions_or(def, 65);
       plan.reference_name = "LKH-3";
       plan.reference_cost = classic_lkh3(name, k);

@@ -38,6 +38,21 @@ TEST_P(BenchQuick, WritesItsTableAsCsvAndMarkdown) {
 
 INSTANTIATE_TEST_SUITE_P(Suites, BenchQuick, ::testing::Values("paper", "generalisation", "minmax", "classic"));
 
+TEST(BenchCommand, ReadsItsFlagsFromAConfigFile) {
+  const auto dir = test::scratch_dir("bench-config");
+  std::ofstream(dir / "quick.toml") << "quick = true\nquiet = true\nno-shipped = true\nout = \"" << (dir / "out").string()
+                                    << "\"\n";
+  const auto r = test::run_cli("bench generalisation --config " + (dir / "quick.toml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "generalisation.csv"));
+  EXPECT_EQ(read(dir / "out" / "generalisation.csv").find("moe-"), std::string::npos);  // no-shipped held
+  std::ofstream(dir / "bad.toml") << "repetition = 3\n";
+  const auto bad = test::run_cli("bench generalisation --quick --config " + (dir / "bad.toml").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("'repetition'"), std::string::npos) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(BenchCommand, PaperQuickHasEveryAllocatorRefinedAndThePapersValues) {
   MRTA_REQUIRE_TSPLIB(path, "kroA100.tsp");
   const auto out = test::scratch_dir("bench-paper-rows");

@@ -240,4 +240,49 @@ TEST(Cli, EverySubcommandHasHelp) {
   EXPECT_NE(run_cli("planners").out.find("two-opt  (default)"), std::string::npos);
 }
 
+TEST(SolveCommand, AShippedModelBringsItsKAndNamesTheRightOneWhenAskedForAnother) {
+  const auto own = run_cli("solve --random 40 --seed 1 --agent moe-n50-k5 --json");
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  EXPECT_EQ(nlohmann::json::parse(own.out)["robots"], 5);
+  const auto other = run_cli("solve --random 40 --seed 1 --robots 4 --agent moe-n100-k3");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("moe-n100-k3"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("moe-n50-k4"), std::string::npos) << other.err;  // the model that fits
+}
+
+TEST(SolveCommand, AModelsMisfitIsAnErrorUnlessForcedAndASofterOneAWarning) {
+  // moe-n100-k3 was trained with free depots, for min-sum, at N = 100.
+  const auto depot = run_cli("solve --random 40 --seed 1 --robots 3 --depot 0 --agent moe-n100-k3");
+  EXPECT_EQ(depot.exit_code, 2);
+  EXPECT_NE(depot.err.find("free depots"), std::string::npos) << depot.err;
+  const auto forced = run_cli("solve --random 40 --seed 1 --robots 3 --depot 0 --agent moe-n100-k3 --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(forced.err.find("mrta: warning:"), std::string::npos) << forced.err;
+  const auto soft = run_cli("solve --random 200 --seed 1 --robots 3 --objective max --agent moe-n100-k3");
+  EXPECT_EQ(soft.exit_code, 0) << soft.err;
+  EXPECT_NE(soft.err.find("objective"), std::string::npos) << soft.err;
+  EXPECT_NE(soft.err.find("N = 200"), std::string::npos) << soft.err;
+  EXPECT_EQ(run_cli("solve --random 40 --seed 1 --force").exit_code, 2);  // --force is for agents
+}
+
+TEST(SolveCommand, AugmentingAnAgentNeverRaisesTheCostAndMinPerRobotHolds) {
+  const auto greedy = run_cli("solve --random 100 --seed 3 --agent moe-n100-k3 --json");
+  const auto augmented = run_cli("solve --random 100 --seed 3 --agent moe-n100-k3 --augment 8 --json");
+  ASSERT_EQ(augmented.exit_code, 0) << augmented.err;
+  EXPECT_LE(nlohmann::json::parse(augmented.out)["cost"].get<double>(),
+            nlohmann::json::parse(greedy.out)["cost"].get<double>() + 1e-9);
+  EXPECT_EQ(run_cli("solve --random 100 --seed 3 --agent moe-n100-k3 --augment 4").exit_code, 2);
+  const auto held = run_cli("solve --random 100 --seed 3 --agent moe-n100-k3 --samples 64 --min-per-robot 5 --json");
+  ASSERT_EQ(held.exit_code, 0) << held.err;
+  for (const auto& size : nlohmann::json::parse(held.out)["route_sizes"]) EXPECT_GE(size.get<int>(), 5);
+}
+
+TEST(SolveCommand, TheSummarySaysWhatProducedThePlan) {
+  const auto refined = run_cli("solve --random 30 --seed 1 --robots 3 --refine 20");
+  EXPECT_NE(refined.out.find("kmeans + two-opt + refine 20:"), std::string::npos) << refined.out;
+  const auto search = run_cli("solve --random 30 --seed 1 --robots 3 --allocator search --search-budget 20");
+  EXPECT_NE(search.out.find(", search:"), std::string::npos) << search.out;
+  EXPECT_EQ(search.out.find("search + search"), std::string::npos) << search.out;
+}
+
 }  // namespace mrta

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -139,6 +141,72 @@ TEST(AgentsCommand, ListsAgentsWithTheirOptions) {
   EXPECT_EQ(r.exit_code, 0);
   for (const char* text : {"mlp", "moe", "hidden=128", "experts=3"})
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
+}
+
+TEST(TrainCommand, ResumeRefusesAnotherValueForARecordedFlag) {
+  const auto dir = test::scratch_dir("train-resume-flags") / "run";
+  ASSERT_EQ(run_cli(small_run + "--steps 5 --lr 0.002 --out '" + dir.string() + "'").exit_code, 0);
+  for (const std::string flag : {"--lr 0.01", "--robots 4", "--agent moe", "--waypoints 20", "--agent-option hidden=8"}) {
+    const auto r = run_cli("train --resume --steps 10 --quiet " + flag + " --out '" + dir.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_NE(r.err.find(flag.substr(0, flag.find(' '))), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("only --steps and --threads may change"), std::string::npos) << r.err;
+  }
+  // The same values, or the two that may change, are fine.
+  const auto same = run_cli("train --resume --steps 10 --threads 2 --quiet --lr 0.002 --robots 3 --out '" + dir.string() + "'");
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+TEST(TrainCommand, ARunFoldersConfigTomlRepeatsTheRun) {
+  const auto dir = test::scratch_dir("train-config");
+  ASSERT_EQ(run_cli("train --agent fleet --agent-option dim=8 --agent-option heads=2 --agent-option ff=8 --waypoints 10:12 "
+                    "--robots 2:3 --objective max --depot first --baseline instance --samples-per-instance 2 --batch 4 "
+                    "--lr-schedule cosine --validation-size 4 --validate-every 3 --steps 6 --quiet --out '" +
+                    (dir / "a").string() + "'")
+                .exit_code,
+            0);
+  const auto again = run_cli("train --config '" + (dir / "a" / "config.toml").string() + "' --quiet --out '" +
+                             (dir / "b").string() + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  auto without_time = [](const std::filesystem::path& csv) {
+    std::ifstream in(csv);
+    std::string line, kept;
+    while (std::getline(in, line)) {
+      // Drop steps_per_second, the 11th column: everything else must repeat.
+      std::vector<std::string> fields;
+      std::stringstream split(line);
+      for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
+      if (fields.size() > 10) fields.erase(fields.begin() + 10);
+      for (const auto& f : fields) kept += f + ",";
+      kept += "\n";
+    }
+    return kept;
+  };
+  EXPECT_EQ(without_time(dir / "a" / "metrics.csv"), without_time(dir / "b" / "metrics.csv"));
+  // A flag on the command line overrides the file; an unknown key is an error naming it.
+  const auto longer = run_cli("train --config '" + (dir / "a" / "config.toml").string() + "' --steps 7 --quiet --out '" +
+                              (dir / "c").string() + "'");
+  ASSERT_EQ(longer.exit_code, 0) << longer.err;
+  EXPECT_NE(longer.out.find("step 7"), std::string::npos);
+  std::ofstream(dir / "bad.toml") << "agent = \"mlp\"\nlearning-rate = 0.1\n";
+  const auto bad = run_cli("train --config '" + (dir / "bad.toml").string() + "' --quiet --out '" + (dir / "d").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("learning-rate"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrainCommand, AnAgentFolderAllocatesWithItsBestWeightsAndSaysSo) {
+  const auto dir = test::scratch_dir("train-best") / "run";
+  ASSERT_EQ(run_cli(small_run + "--steps 5 --out '" + dir.string() + "'").exit_code, 0);
+  const auto solved = run_cli("solve --random 15 --seed 2 --robots 3 --agent '" + dir.string() + "'");
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  EXPECT_NE(solved.err.find("best.agent"), std::string::npos) << solved.err;
+  const auto step = run_cli("solve --random 15 --seed 2 --robots 3 --agent '" +
+                            (dir / "checkpoints" / "step-0000005.agent").string() + "'");
+  EXPECT_EQ(step.exit_code, 0) << step.err;
+  std::filesystem::remove_all(dir.parent_path());
 }
 
 }  // namespace mrta

@@ -172,7 +172,7 @@ TEST(TaskAllocationEnv, RejectsMalformedActions) {
     env.step(labels);
     FAIL() << "label 3 accepted with K = 3";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("instance 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("of instance 2"), std::string::npos) << e.what();
   }
   labels(2, 5) = 0;
   const Batch wrong_k = random_probabilities(6, 20, 4, 2);
@@ -273,6 +273,90 @@ TEST(TaskAllocationEnv, MapModeRejectsTooFewSitesAndFixedInstances) {
             std::string::npos);
   def.waypoints = 20;
   EXPECT_THROW((TaskAllocationEnv{def, {uniform_instance(20, 1)}}), Error);
+}
+
+TEST(TaskAllocationEnv, AResetMayAskForAnotherKAndN) {
+  EnvDef def = small_def();
+  def.features = WaypointLayout::relative;
+  TaskAllocationEnv env(def);
+  const Observation& obs = env.reset(4, {5, 30});
+  EXPECT_EQ(env.robots(), 5);
+  EXPECT_EQ(env.waypoints(), 30);
+  EXPECT_EQ(obs.features.n, 30);
+  EXPECT_EQ(obs.features.c, feature_count(WaypointLayout::relative));
+  EXPECT_EQ(obs.robots.n, 5);
+  EXPECT_EQ(obs.robots.c, robot_feature_count());
+  EXPECT_EQ(env.step(random_labels(6, 30, 5, 1)).plans.front().routes.size(), 5u);
+  // Labels for the old K are out of range now.
+  EXPECT_THROW(env.step(random_labels(6, 20, 3, 1)), Error);
+  // A problem the options cannot pose is refused, and the last reset stays.
+  EXPECT_THROW(env.reset(4, {40, 30}), Error);
+  EXPECT_EQ(env.robots(), 5);
+  EXPECT_EQ(env.waypoints(), 30);
+  // Back to the defaults: the same instances as a fresh environment draws.
+  TaskAllocationEnv fresh(def);
+  EXPECT_EQ(env.reset(4).features.data, fresh.reset(4).features.data);
+}
+
+TEST(TaskAllocationEnv, SeveralSamplesPerInstanceAreRowsOfTheirInstance) {
+  TaskAllocationEnv env(small_def());
+  env.reset(8);
+  const Labels single = random_labels(6, 20, 3, 2);
+  Labels doubled(12, 20);
+  for (int m = 0; m < 6; ++m) {
+    doubled.row(2 * m) = single.row(m);
+    doubled.row(2 * m + 1) = random_labels(1, 20, 3, 10 + m).row(0);
+  }
+  TaskAllocationEnv again(small_def());
+  again.reset(8);
+  const StepResult one = again.step(single);
+  const StepResult& both = env.step(doubled);
+  ASSERT_EQ(both.plans.size(), 12u);
+  for (int m = 0; m < 6; ++m) {
+    // Sample 0 of instance m is instance m's own allocation; sample 1 another one of the same waypoints.
+    EXPECT_DOUBLE_EQ(both.plans[2 * m].route_lengths.size(), 3u);
+    EXPECT_NE(both.r0(2 * m), both.r0(2 * m + 1));
+  }
+  // Row 0 is seeded as instance 0's single row: the same plan.
+  EXPECT_EQ(both.plans[0].routes, one.plans[0].routes);
+  EXPECT_THROW(env.step(Labels(7, 20)), Error);  // not whole groups of instances
+}
+
+TEST(TaskAllocationEnv, RandomStartsDrawDocksPerInstanceAndTokensShowThem) {
+  EnvDef def = small_def();
+  def.problem.depot = DepotKind::starts;
+  def.random_starts = true;
+  TaskAllocationEnv env(def);
+  const Observation& obs = env.reset(3, {4, 0});
+  ASSERT_EQ(obs.docks.size(), 6u);
+  EXPECT_EQ(obs.docks[0].rows(), 4);
+  EXPECT_FALSE(obs.docks[0].isApprox(obs.docks[1]));
+  EXPECT_EQ(env.distances(0).size(), 24);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(obs.robots.instance(0)(k, 0), 1.0);  // has_dock
+    EXPECT_DOUBLE_EQ(obs.robots.instance(0)(k, 1), obs.docks[0](k, 0));
+  }
+  EXPECT_GT(env.step(random_labels(6, 20, 4, 3)).r0(0), 0.0);
+  def.problem.depot = DepotKind::none;
+  EXPECT_THROW(TaskAllocationEnv{def}, Error);  // random docks need the starts depot kind
+}
+
+TEST(TaskAllocationEnv, ClusteredAndMixedDistributionsDrawOtherInstances) {
+  EnvDef def = small_def();
+  def.batch = 40;
+  const Batch uniform = TaskAllocationEnv(def).reset(6).waypoints;
+  def.distribution = Distribution::clustered;
+  const Batch clustered = TaskAllocationEnv(def).reset(6).waypoints;
+  def.distribution = Distribution::mixed;
+  TaskAllocationEnv mixed_env(def);
+  const Observation& mixed = mixed_env.reset(6);
+  EXPECT_NE(uniform.data, clustered.data);
+  int clustered_names = 0;
+  for (const auto& name : mixed.info.names) clustered_names += name.rfind("clustered", 0) == 0 ? 1 : 0;
+  // Each instance picks with one fair coin: 40 draws all alike would be a broken coin.
+  EXPECT_GT(clustered_names, 5);
+  EXPECT_LT(clustered_names, 35);
+  EXPECT_EQ(TaskAllocationEnv(def).reset(6).waypoints.data, mixed.waypoints.data);
 }
 
 }  // namespace mrta

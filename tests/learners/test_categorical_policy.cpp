@@ -114,4 +114,64 @@ TEST(CategoricalPolicy, ProbabilityGradientChainsThroughTheSoftmax) {
   expect_gradient(logits, grad, objective);
 }
 
+TEST(CategoricalPolicy, SeveralSamplesPerInstanceShareItsProbabilities) {
+  const Batch logits = random_logits(3, 5, 4, 6);
+  CategoricalPolicy policy;
+  policy.set_logits(logits);
+  Labels one, four;
+  policy.sample(9, one);
+  policy.sample(9, four, 4);
+  ASSERT_EQ(four.rows(), 12);
+  ASSERT_EQ(four.cols(), 5);
+  // Row m·S + s draws from stream derive_seed(seed, m·S + s): S = 1 row m is stream m, the same as row m of four.
+  EXPECT_EQ(four.row(0), one.row(0));
+  EXPECT_NE(four.row(0), four.row(1));
+  // Each row is scored against its own instance's probabilities.
+  const auto lp = policy.log_prob(four);
+  ASSERT_EQ(lp.size(), 12u);
+  double expected = 0;
+  for (int n = 0; n < 5; ++n) expected += std::log(policy.probabilities().data(2 * 5 + n, four(9, n)));
+  EXPECT_DOUBLE_EQ(lp[9], expected);
+}
+
+TEST(CategoricalPolicy, LogProbGradientOverSeveralSamplesMatchesFiniteDifferences) {
+  Batch logits = random_logits(2, 4, 3, 7);
+  CategoricalPolicy policy;
+  policy.set_logits(logits);
+  Labels labels;
+  policy.sample(2, labels, 3);
+  const std::vector<double> weight = {0.7, -1.3, 0.4, 2.0, -0.2, 0.9};
+  Batch grad;
+  policy.log_prob_gradient(labels, weight, grad);
+  auto objective = [&](const Batch& z) {
+    CategoricalPolicy p;
+    p.set_logits(z);
+    const auto lp = p.log_prob(labels);
+    double total = 0;
+    for (std::size_t r = 0; r < lp.size(); ++r) total += weight[r] * lp[r];
+    return total;
+  };
+  expect_gradient(logits, grad, objective);
+}
+
+TEST(CategoricalPolicy, EntropyGradientMatchesFiniteDifferencesAndRaisesEntropy) {
+  Batch logits = random_logits(2, 3, 4, 8);
+  CategoricalPolicy policy;
+  policy.set_logits(logits);
+  Batch grad(2, 3, 4);
+  policy.add_entropy_gradient(1.5, grad);
+  auto objective = [](const Batch& z) {
+    CategoricalPolicy p;
+    p.set_logits(z);
+    return 1.5 * p.mean_entropy();
+  };
+  expect_gradient(logits, grad, objective);
+  // A small step up the gradient raises the entropy.
+  Batch stepped = logits;
+  stepped.data += 1e-3 * grad.data;
+  CategoricalPolicy after;
+  after.set_logits(stepped);
+  EXPECT_GT(after.mean_entropy(), policy.mean_entropy());
+}
+
 }  // namespace mrta

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "env/error.hpp"
 #include "learners/reward.hpp"
 
 namespace mrta {
@@ -65,6 +66,39 @@ TEST(Rewards, LambdaWeighsTheTwoTerms) {
   def.lambda = 1.0;
   const Rewards c = combine_rewards(fake_step({5, 7}, {-1, 0}, {false, false}), def);
   EXPECT_DOUBLE_EQ(c.total[0], 1.0);
+}
+
+TEST(Rewards, InstanceBaselineComparesEachSampleWithItsInstancesOthers) {
+  // Two instances, three samples each: costs around 4 and around 10.
+  const auto step = fake_step({3, 4, 5, 9, 10, 14}, {0, 0, 0, 0, 0, 0}, std::vector<bool>(6, false));
+  RewardDef def;
+  def.lambda = 0;
+  def.baseline = Baseline::instance;
+  const Rewards r = combine_rewards(step, def, 3);
+  const std::vector<double> expected = {-1, 0, 1, -2, -1, 3};
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(r.z[i], expected[i]) << i;
+    EXPECT_DOUBLE_EQ(r.total[i], -expected[i]) << i;  // the cheaper sample is rewarded
+  }
+  def.scale_advantage = true;
+  const Rewards scaled = combine_rewards(step, def, 3);
+  const double sd1 = std::sqrt(2.0 / 3.0), sd2 = std::sqrt(14.0 / 3.0);
+  EXPECT_NEAR(scaled.z[0], -1 / sd1, 1e-6);
+  EXPECT_NEAR(scaled.z[5], 3 / sd2, 1e-6);
+  // The batch baseline over the same rows normalises across both instances.
+  def.baseline = Baseline::batch;
+  EXPECT_GT(combine_rewards(step, def, 3).z[5], 1.0);
+}
+
+TEST(Rewards, InstanceBaselineNeedsWholeGroupsOfTwoOrMoreSamples) {
+  const auto step = fake_step({1, 2, 3, 4}, {0, 0, 0, 0}, std::vector<bool>(4, false));
+  RewardDef def;
+  def.baseline = Baseline::instance;
+  EXPECT_THROW(combine_rewards(step, def, 1), Error);
+  EXPECT_THROW(combine_rewards(step, def, 3), Error);
+  EXPECT_NO_THROW(combine_rewards(step, def, 2));
+  EXPECT_EQ(parse_baseline("instance"), Baseline::instance);
+  EXPECT_THROW(parse_baseline("pomo"), Error);
 }
 
 }  // namespace mrta

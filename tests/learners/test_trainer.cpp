@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "env/error.hpp"
+#include "agents/checkpoint.hpp"
 #include "learners/trainer.hpp"
 #include "test_support.hpp"
 
@@ -288,6 +291,135 @@ TEST(TrainDefJson, RoundTrips) {
   EXPECT_EQ(train_def_json(read_train_def(dir / "config.json")), train_def_json(def));
   std::ofstream(dir / "bad.json") << "{\"agent\": \"mlp\"}";
   EXPECT_THROW(read_train_def(dir / "bad.json"), Error);
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+// The any-K agent on a shared depot, min-max, with every learner option off its default.
+TrainDef fleet_def() {
+  TrainDef def = small_def();
+  def.agent = "fleet";
+  def.agent_options = {{"dim", "8"}, {"heads", "2"}, {"layers", "1"}, {"robot_layers", "1"}, {"ff", "8"}};
+  def.waypoints = 10;
+  def.waypoints_max = 14;
+  def.problem.robots = 2;
+  def.robots_max = 4;
+  def.problem.objective = Objective::max;
+  def.depot = TrainDepot::first;
+  def.batch = 4;
+  def.samples_per_instance = 4;
+  def.reward.baseline = Baseline::instance;
+  def.reward.lambda = 0;
+  def.entropy = 0.01;
+  def.lr_schedule = "cosine";
+  def.adam.lr = 1e-3;
+  def.validation_size = 4;
+  return def;
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+}  // namespace
+
+TEST(Trainer, AnyKRunWithEveryLearnerOptionResumesExactly) {
+  const auto dir = test::scratch_dir("trainer-fleet");
+  TrainDef def = fleet_def();
+  def.checkpoint_every = 5;
+  Trainer straight(def);
+  straight.run(dir, false, nullptr);
+  const std::string final_agent = file_text(dir / "checkpoints" / "step-0000020.agent");
+  const std::string validation = file_text(dir / "validation.csv");
+  // As if killed after the checkpoint of step 10: the cosine schedule spans the run's 20 steps either way.
+  std::ofstream(dir / "checkpoints" / "latest.json")
+      << R"({"step": 10, "agent": "step-0000010.agent", "state": "step-0000010.state"})";
+  Trainer resumed(def);
+  resumed.run(dir, true, nullptr);
+  EXPECT_EQ(weights(straight.agent()), weights(resumed.agent()));
+  expect_same_metrics(straight.metrics(), resumed.metrics());
+  EXPECT_EQ(file_text(dir / "checkpoints" / "step-0000020.agent"), final_agent);
+  EXPECT_EQ(file_text(dir / "validation.csv"), validation);
+  // K and N were drawn per step from their ranges, and the learning rate decayed.
+  std::set<int> ks, ns;
+  for (const auto& row : straight.metrics()) {
+    ks.insert(row.robots);
+    ns.insert(row.waypoints);
+  }
+  EXPECT_EQ(ks, (std::set<int>{2, 3, 4}));
+  EXPECT_GT(ns.size(), 2u);
+  EXPECT_DOUBLE_EQ(straight.metrics().front().lr, 1e-3);
+  EXPECT_LT(straight.metrics().back().lr, 1e-5);
+  // Every saved agent says what it was trained for.
+  const auto best = load_agent(dir / "checkpoints" / "best.agent");
+  ASSERT_TRUE(best->trained_for());
+  EXPECT_EQ(describe(*best->trained_for()), "max, a shared depot, K 2..4, N 10..14, uniform");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, ValidationCoversEveryDistributionAndTheEndsOfEachRange) {
+  TrainDef def = fleet_def();
+  def.distribution = Distribution::mixed;
+  def.robots_max = 10;
+  def.waypoints = 20;
+  def.waypoints_max = 100;
+  Trainer trainer(def);
+  const auto& cells = trainer.validation_cells();
+  ASSERT_EQ(cells.size(), 2u * 5u * 3u);
+  std::set<int> ks, ns;
+  std::set<std::string> distributions;
+  for (const auto& cell : cells) {
+    ks.insert(cell.robots);
+    ns.insert(cell.waypoints);
+    distributions.insert(cell.distribution);
+  }
+  EXPECT_EQ(ks, (std::set<int>{2, 4, 6, 8, 10}));
+  EXPECT_EQ(ns, (std::set<int>{20, 60, 100}));
+  EXPECT_EQ(distributions, (std::set<std::string>{"uniform", "clustered"}));
+  trainer.validate();
+  ASSERT_EQ(trainer.last_validation().size(), cells.size());
+  // kmeans is the bar per cell, and its mean is the run's kmeans line.
+  double mean = 0;
+  for (const auto& cell : trainer.last_validation()) mean += cell.kmeans.mean_cost / cells.size();
+  EXPECT_NEAR(mean, trainer.kmeans().mean_cost, 1e-12);
+}
+
+TEST(Trainer, ProblemSettingsAreChecked) {
+  TrainDef fixed = small_def();
+  fixed.robots_max = 5;  // mlp is built for one K
+  EXPECT_NE(test::error_of([&] { Trainer{fixed}; }).find("any K"), std::string::npos);
+  TrainDef both = fleet_def();
+  both.starts = TrainStarts::random;
+  EXPECT_NE(test::error_of([&] { Trainer{both}; }).find("exclude"), std::string::npos);
+  TrainDef lonely = fleet_def();
+  lonely.samples_per_instance = 1;
+  EXPECT_NE(test::error_of([&] { Trainer{lonely}; }).find("--samples-per-instance"), std::string::npos);
+  TrainDef schedule = fleet_def();
+  schedule.lr_schedule = "linear";
+  EXPECT_NE(test::error_of([&] { Trainer{schedule}; }).find("--lr-schedule"), std::string::npos);
+}
+
+TEST(Trainer, RandomDocksReachTheAgentAsRobotTokens) {
+  TrainDef def = fleet_def();
+  def.depot = TrainDepot::none;
+  def.starts = TrainStarts::random;
+  def.problem.objective = Objective::sum;
+  def.steps = 3;
+  Trainer trainer(def);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(trainer.train_step().loss));
+  EXPECT_EQ(trainer.trained_for().depot, DepotKind::starts);
+  EXPECT_TRUE(std::isfinite(trainer.validate().mean_cost));
+}
+
+TEST(Trainer, ConfigsFromBeforeTheNewSettingsReadAsThePapersRun) {
+  const auto dir = test::scratch_dir("trainer-old-config");
+  auto j = nlohmann::json::parse(train_def_json(small_def()));
+  for (const char* key : {"waypoints_max", "robots_max", "open", "depot", "starts", "distribution", "baseline",
+                          "samples_per_instance", "scale_advantage", "entropy", "lr_schedule"})
+    j.erase(key);
+  std::ofstream(dir / "config.json") << j.dump();
+  const TrainDef read = read_train_def(dir / "config.json");
+  EXPECT_EQ(train_def_json(read), train_def_json(small_def()));
   std::filesystem::remove_all(dir);
 }
 

@@ -1,0 +1,89 @@
+// The any-K `fleet` agent (agents/fleet_agent.cpp): one set of weights for
+// every K, robots told apart by their tokens or their circle code, waypoints
+// permutation-equivariant, instances independent, bounded logits.
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "agent_testing.hpp"
+#include "agents/registry.hpp"
+#include "env/error.hpp"
+#include "test_support.hpp"
+
+namespace mrta {
+
+namespace {
+std::unique_ptr<Agent> small_fleet(std::uint64_t seed) {
+  auto agent = make_agent("fleet", {}, test::small_options("fleet"), seed);
+  Pcg64 rng(seed + 50);
+  for (const ParamRef& p : agent->parameters()) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
+  return agent;
+}
+}  // namespace
+
+TEST(FleetAgent, OneModelAllocatesToAnyNumberOfRobotsWithCheckedGradients) {
+  const auto agent = small_fleet(1);
+  Pcg64 rng(2);
+  for (int k : {1, 2, 7, 12}) {
+    const auto in = test::random_input(*agent, 2, 5, k, rng);
+    const Batch& logits = agent->forward(in.obs, in.robots);
+    EXPECT_EQ(logits.c, k);
+    EXPECT_TRUE(logits.data.allFinite());
+    Batch r(2, 5, k);
+    r.data = test::random_matrix(10, k, rng);
+    test::expect_agent_gradients(*agent, in, r, "K=" + std::to_string(k) + ": ");
+  }
+}
+
+TEST(FleetAgent, InterchangeableRobotsAreToldApartByTheirCode) {
+  const auto agent = make_agent("fleet", {}, {}, 3);
+  Pcg64 rng(4);
+  const Batch obs = test::random_observation(1, 12, agent->dims().features, rng);
+  const Batch robots(1, 4, robot_feature_count());  // all zero: free or shared depots
+  const RowMatrix logits = agent->forward(obs, robots).data;
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) EXPECT_FALSE(logits.col(a).isApprox(logits.col(b))) << a << " vs " << b;
+}
+
+TEST(FleetAgent, DocksInTheTokensChangeTheAllocation) {
+  const auto agent = make_agent("fleet", {}, {}, 5);
+  Pcg64 rng(6);
+  const auto in = test::random_input(*agent, 1, 10, 3, rng);
+  const RowMatrix before = agent->forward(in.obs, in.robots).data;
+  Batch moved = in.robots;
+  moved.data(1, 1) += 0.5;  // robot 1's dock moves east
+  EXPECT_FALSE(agent->forward(in.obs, moved).data.isApprox(before));
+}
+
+TEST(FleetAgent, PermutingWaypointsPermutesTheirLogitsAndInstancesDoNotMix) {
+  const auto agent = make_agent("fleet", {}, {}, 7);
+  Pcg64 rng(8);
+  auto in = test::random_input(*agent, 2, 9, 4, rng);
+  const RowMatrix base = agent->forward(in.obs, in.robots).data;
+  std::vector<int> order(9);
+  std::iota(order.begin(), order.end(), 0);
+  std::reverse(order.begin(), order.end());
+  Batch permuted = in.obs;
+  for (int n = 0; n < 9; ++n) permuted.data.row(n) = in.obs.data.row(order[n]);
+  const RowMatrix out = agent->forward(permuted, in.robots).data;
+  for (int n = 0; n < 9; ++n) EXPECT_TRUE(out.row(n).isApprox(base.row(order[n]), 1e-12)) << n;
+  // Instance 1 is untouched by instance 0's change.
+  EXPECT_TRUE(out.bottomRows(9).isApprox(base.bottomRows(9), 1e-12));
+}
+
+TEST(FleetAgent, LogitsStayWithinTheClip) {
+  const auto agent = make_agent("fleet", {}, {{"clip", "2"}}, 9);
+  Pcg64 rng(10);
+  for (const ParamRef& p : agent->parameters()) *p.value *= 8.0;  // push u far out
+  const auto in = test::random_input(*agent, 2, 20, 5, rng);
+  EXPECT_LE(agent->forward(in.obs, in.robots).data.cwiseAbs().maxCoeff(), 2.0);
+}
+
+TEST(FleetAgent, BadOptionsAreErrorsNamingThem) {
+  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"dim", "6"}, {"heads", "4"}}); }).find("divisible"),
+            std::string::npos);
+  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"harmonics", "0"}}); }).find("harmonics"), std::string::npos);
+  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"clip", "-1"}}); }).find("clip"), std::string::npos);
+}
+
+}  // namespace mrta
