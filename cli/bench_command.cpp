@@ -17,6 +17,7 @@
 #include "benchmarks/suite/suites.hpp"
 #include "cli/bench_table.hpp"
 #include "cli/commands.hpp"
+#include "cli/config_file.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 
@@ -37,6 +38,7 @@ struct BenchArgs {
   int search_runs = 3;
   int threads = 0;
   std::string out = "bench-results";
+  std::string config;
   bool quiet = false;
 };
 
@@ -107,8 +109,10 @@ void add_bench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Folder for <suite>.csv and <suite>.md")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+  add_config_option(*cmd, args->config);
 
-  cmd->callback([args] {
+  cmd->callback([args, cmd] {
+    apply_config_file(*cmd, args->config);
     if (args->refine.empty()) args->refine = bench::default_refine(args->suite);
     bench::SuiteDef def;
     def.repetitions = args->repetitions;
