@@ -34,7 +34,9 @@ if(MRTA_WERROR)
 endif()
 if(MRTA_SANITIZE)
   # Both sanitizers abort on the first report so CI cannot pass over one.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # -g1 (after the build type's -g) keeps the line tables a report needs and
+  # drops the full debug info, which costs a third of the build's time.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 

@@ -274,7 +274,9 @@ TEST(SolveCommand, AugmentingAnAgentNeverRaisesTheCostAndMinPerRobotHolds) {
   EXPECT_EQ(run_cli("solve --random 100 --seed 3 --agent moe-n100-k3 --augment 4").exit_code, 2);
   const auto held = run_cli("solve --random 100 --seed 3 --agent moe-n100-k3 --samples 64 --min-per-robot 5 --json");
   ASSERT_EQ(held.exit_code, 0) << held.err;
-  for (const auto& size : nlohmann::json::parse(held.out)["route_sizes"]) EXPECT_GE(size.get<int>(), 5);
+  // The parsed plan must outlive the loop: a range-for over a member of a temporary dangles.
+  const auto plan = nlohmann::json::parse(held.out);
+  for (const auto& size : plan["route_sizes"]) EXPECT_GE(size.get<int>(), 5);
 }
 
 TEST(SolveCommand, TheSummarySaysWhatProducedThePlan) {
