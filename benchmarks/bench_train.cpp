@@ -5,9 +5,18 @@
 // Target: >= 100 steps/s for mlp and moe (the authors' PyTorch code: 0.45).
 // BM_AgentForwardBackward/<agent>/threads:<T>: forward + backward at M=32,
 // N=100, K=3, on the caller's thread alone (1) or a pool of 2.
+// BM_TrainStepAnyK: one update of the K-agnostic `fleet` agent as the shipped
+// min-max model trains (N=50, K=5, batch 32, shared depot, objective max,
+// instance baseline with S=8 samples, so 256 plans per step), on all cores.
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
+// BM_GreedySolveShipped/<model>: the same with a shipped model from models/ at
+// N=100, K=10 (shared depot for minmax-depot). Target: < 2 ms. Skipped when
+// the model is not there.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
 
 #include "agents/registry.hpp"
 #include "env/generators.hpp"
@@ -33,18 +42,47 @@ void BM_TrainStep(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainStep)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+void BM_TrainStepAnyK(benchmark::State& state) {
+  mrta::TrainDef def;
+  def.agent = "fleet";
+  def.waypoints = 50;
+  def.batch = 32;
+  def.problem.robots = 5;
+  def.problem.objective = mrta::Objective::max;
+  def.problem.min_per_robot = 0;
+  def.depot = mrta::TrainDepot::first;
+  def.reward.lambda = 0;
+  def.reward.baseline = mrta::Baseline::instance;
+  def.samples_per_instance = 8;
+  def.validation_size = 2;
+  mrta::Trainer trainer(def);
+  trainer.train_step();
+  for (auto _ : state) benchmark::DoNotOptimize(trainer.train_step().loss);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TrainStepAnyK)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_AgentForwardBackward(benchmark::State& state, const std::string& name) {
   auto agent = mrta::make_agent(name, {2, 3}, {}, 1);
   const int threads = static_cast<int>(state.range(0));
   mrta::WorkerPool pool(threads);
   if (threads > 1) agent->set_workers(&pool);
-  mrta::Batch obs(32, 100, 2);
+  // Inputs of the shapes the agent declares: its F, and K = 3 robot tokens for an agent that reads them.
+  const mrta::AgentDims& dims = agent->dims();
+  mrta::Batch obs(32, 100, dims.features);
   mrta::Pcg64 rng(1);
-  obs.data = mrta::uniform_points(3200, rng);
+  for (int c = 0; c < dims.features; c += 2) {
+    const int width = std::min(2, dims.features - c);
+    obs.data.middleCols(c, width) = mrta::uniform_points(3200, rng).leftCols(width);
+  }
+  mrta::Batch robots(32, 3, std::max(dims.robot_features, 1));
+  robots.data.setZero();
   mrta::Batch dlogits(32, 100, 3);
   dlogits.data.setConstant(0.01);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(agent->forward(obs).data(0, 0));
+    const mrta::Batch& logits = dims.robot_features > 0 || agent->any_robots() ? agent->forward(obs, robots)
+                                                                              : agent->forward(obs);
+    benchmark::DoNotOptimize(logits.data(0, 0));
     agent->zero_grad();
     agent->backward(dlogits);
   }
@@ -67,5 +105,24 @@ void BM_GreedySolve(benchmark::State& state) {
   state.SetLabel(name);
 }
 BENCHMARK(BM_GreedySolve)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+
+void BM_GreedySolveShipped(benchmark::State& state, const std::string& model) {
+  const auto path = mrta::default_models_dir() / (model + ".agent");
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError((path.string() + " is not there").c_str());
+    return;
+  }
+  mrta::AgentAllocator allocator(mrta::resolve_agent(path.string(), mrta::default_models_dir()));
+  const mrta::Instance instance = mrta::uniform_instance(100, 7);
+  mrta::SolveDef def;
+  def.problem.robots = 10;
+  if (model == "minmax-depot") {
+    def.problem.objective = mrta::Objective::max;
+    def.problem.depot = mrta::DepotKind::shared;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(mrta::solve(instance, def, allocator).plan.cost);
+}
+BENCHMARK_CAPTURE(BM_GreedySolveShipped, minmax_depot, std::string("minmax-depot"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GreedySolveShipped, minsum, std::string("minsum"))->Unit(benchmark::kMicrosecond);
 
 }  // namespace

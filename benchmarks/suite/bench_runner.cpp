@@ -28,7 +28,7 @@ std::unique_ptr<Allocator> make_method_allocator(const Method& method) {
   if (!method.agent.empty()) {
     auto agent = resolve_agent(method.agent, default_models_dir());
     if (method.sample) return std::make_unique<PolicySample>(std::move(agent));
-    return std::make_unique<AgentAllocator>(std::move(agent));
+    return std::make_unique<AgentAllocator>(std::move(agent), InferenceDef{.augment = method.augment});
   }
   if (method.allocator == "search") return std::make_unique<SearchAllocator>(method.search);
   return make_allocator(method.allocator);

@@ -235,7 +235,7 @@ const std::vector<std::pair<int, int>> dan_cells = {{50, 5}, {50, 10}, {100, 5},
 constexpr int dan_samples = 64;  // DAN's "s.64": the best of 64 sampled solutions
 
 // Per cell every baseline alone and +refine, then each fitting agent greedy,
-// best of 64 and greedy +refine; the reference is the best published learned
+// best of 64, best of 8 samples in each of 8 views, and greedy +refine; the reference is the best published learned
 // result (DAN s.64 or Hu et al. 2020), the bar the issue sets for a model.
 std::vector<CellPlan> dan_plans(const SuiteDef& def) {
   if (def.repetitions != 0)
@@ -256,6 +256,11 @@ std::vector<CellPlan> dan_plans(const SuiteDef& def) {
       Method best = agent_method(fmt::format("{} (best of {})", label, dan_samples), spec, false);
       best.samples = dan_samples;
       plan.methods.push_back(best);
+      // The same 64 plans as 8 samples in each of the unit square's 8 symmetric views (POMO's augmentation).
+      Method views = agent_method(fmt::format("{} (8 views x {})", label, dan_samples / 8), spec, false);
+      views.samples = dan_samples / 8;
+      views.augment = 8;
+      plan.methods.push_back(views);
       Method refined = agent_method(label + " (greedy)+refine", spec, false);
       refined.refine = def.refine;
       plan.methods.push_back(refined);

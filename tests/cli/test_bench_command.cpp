@@ -118,7 +118,7 @@ TEST(BenchCommand, DanQuickHasEveryCellMethodAgentAndPublishedRow) {
   const std::vector<std::string> measured = {"search",   "random",          "random+refine", "kmeans",
                                              "kmeans+refine", "spectral", "spectral+refine", "mincut",
                                              "mincut+refine"};
-  const std::vector<std::string> agent = {"k5 (greedy)", "k5 (best of 64)", "k5 (greedy)+refine"};
+  const std::vector<std::string> agent = {"k5 (greedy)", "k5 (best of 64)", "k5 (8 views x 8)", "k5 (greedy)+refine"};
   for (auto [n, m] : std::vector<std::pair<int, int>>{{50, 5}, {50, 10}, {100, 5}, {100, 10}, {200, 10}, {200, 20}}) {
     std::vector<std::string> expected = measured;
     if (m == 5) expected.insert(expected.end(), agent.begin(), agent.end());
