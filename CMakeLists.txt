@@ -13,6 +13,17 @@ option(MRTA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MRTA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRTA_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(MRTA_WERROR "Treat warnings as errors" OFF)
+include(cmake/MrtaPython.cmake)
+# Off by default under the sanitizers: an instrumented extension only loads into
+# Python with the sanitizer runtime preloaded (LD_PRELOAD), and CI's time is short.
+set(mrta_python_default ${MRTA_PYTHON_AVAILABLE})
+if(MRTA_SANITIZE)
+  set(mrta_python_default OFF)
+endif()
+option(MRTA_PYTHON "Build the Python module (python/; needs pybind11, Python 3 headers and NumPy)" ${mrta_python_default})
+if(MRTA_PYTHON AND NOT MRTA_PYTHON_AVAILABLE)
+  message(FATAL_ERROR "MRTA_PYTHON is ON but pybind11, the Python 3 headers or NumPy were not found")
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -72,9 +83,19 @@ target_compile_definitions(mrta_cli PRIVATE MRTA_DEFAULT_DATA_DIR="${MRTA_DEFAUL
 add_executable(mrta ${PROJECT_SOURCE_DIR}/cli/main.cpp)
 target_link_libraries(mrta PRIVATE mrta_cli)
 
+if(MRTA_PYTHON)
+  # The extension module links both libraries into a shared object. Without
+  # semantic interposition the code is optimised as the executables' (PIE) is.
+  set_target_properties(mrta_core mrta_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(mrta_core PRIVATE -fno-semantic-interposition)
+  target_compile_options(mrta_cli PRIVATE -fno-semantic-interposition)
+endif()
 if(MRTA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MRTA_PYTHON)
+  add_subdirectory(python)
 endif()
 if(MRTA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
