@@ -51,9 +51,7 @@ void plot_curve(const PlotArgs& args) {
     // The title `mrta train` gives its own curve.svg, when the run's config.json is beside the metrics.
     const fs::path run = metrics.has_parent_path() ? metrics.parent_path() : fs::path(".");
     try {
-      const TrainDef def = read_train_def(run / "config.json");
-      title = fmt::format("{} N={} K={} ({})", def.agent, def.waypoints, def.problem.robots,
-                          to_string(def.problem.objective));
+      title = curve_title(read_train_def(run / "config.json"));
     } catch (const Error&) {
       title = "training curve: " + fs::absolute(run).lexically_normal().filename().string();
     }

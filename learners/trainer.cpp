@@ -524,11 +524,11 @@ Evaluation Trainer::validate() {
   return mean;
 }
 
-std::string Trainer::curve_title() const {
+std::string curve_title(const TrainDef& def) {
   auto range = [](int lo, int hi) { return hi > lo ? fmt::format("{}..{}", lo, hi) : std::to_string(lo); };
-  return fmt::format("{} N={} K={} ({}{})", def_.agent, range(def_.waypoints, waypoints_max(def_)),
-                     range(def_.problem.robots, robots_max(def_)), to_string(def_.problem.objective),
-                     def_.depot == TrainDepot::first ? ", shared depot" : "");
+  return fmt::format("{} N={} K={} ({}{})", def.agent, range(def.waypoints, waypoints_max(def)),
+                     range(def.problem.robots, robots_max(def)), to_string(def.problem.objective),
+                     def.depot == TrainDepot::first ? ", shared depot" : "");
 }
 
 void Trainer::write_validation_csv(const fs::path& dir) const {
@@ -558,7 +558,7 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
   auto write_logs = [&] {
     write_file_atomically(dir / "metrics.csv", metrics_csv(metrics_));
     write_validation_csv(dir);
-    write_file_atomically(dir / "curve.svg", plots::training_curve_svg(training_curve(metrics_, curve_title())));
+    write_file_atomically(dir / "curve.svg", plots::training_curve_svg(training_curve(metrics_, curve_title(def_))));
   };
   while (step_ < def_.steps) {
     MetricsRow row = train_step();
@@ -617,7 +617,7 @@ void Trainer::save_checkpoint(const fs::path& dir) {
 
   write_file_atomically(dir / "metrics.csv", metrics_csv(metrics_));
   write_validation_csv(dir);
-  write_file_atomically(dir / "curve.svg", plots::training_curve_svg(training_curve(metrics_, curve_title())));
+  write_file_atomically(dir / "curve.svg", plots::training_curve_svg(training_curve(metrics_, curve_title(def_))));
   // latest.json moves only once both files are whole: a crash before this line keeps the previous checkpoint.
   write_file_atomically(folder / "latest.json",
                         json{{"step", step_}, {"agent", name + ".agent"}, {"state", name + ".state"}}.dump() + "\n");

@@ -91,7 +91,6 @@ class Trainer {
   Evaluation evaluate_cells(const std::function<void(TaskAllocationEnv&, const Observation&, Labels&)>& allocate,
                             std::vector<Evaluation>* per_cell);
   void write_validation_csv(const std::filesystem::path& dir) const;
-  std::string curve_title() const;
 
   TrainDef def_;
   WorkerPool agent_workers_;  // the agent's forward and backward; declared first, so it outlives the agent
@@ -118,6 +117,9 @@ class Trainer {
 
 // The config.json of a run, and back. Unknown or missing keys: mrta::Error naming the file.
 std::string train_def_json(const TrainDef& def);
+// The title of a run's curve.svg: agent, N and K (or their ranges), objective, depot.
+std::string curve_title(const TrainDef& def);
+
 // The run's config.toml: its settings as `mrta train` flags (keys are the flag
 // names), for `mrta train --config FILE` to repeat the run. beta1/beta2 have no flag.
 std::string train_def_toml(const TrainDef& def);

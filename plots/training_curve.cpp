@@ -34,6 +34,20 @@ void spread(std::vector<EndLabel>& labels, double lo, double hi) {
     for (std::size_t i = 1; i < labels.size(); ++i) labels[i].y = std::max(labels[i].y, labels[i - 1].y + label_gap);
   }
 }
+// Steps per point of the trend line: 1 (no smoothing) below 200 steps, else a hundredth of the run.
+std::size_t smoothing_window(std::size_t steps) { return steps < 200 ? 1 : steps / 100; }
+
+// trend[i] = mean training cost of points (i - window, i].
+std::vector<double> trailing_mean(const std::vector<CurvePoint>& rows, std::size_t window) {
+  std::vector<double> trend(rows.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    sum += rows[i].training;
+    if (i >= window) sum -= rows[i - window].training;
+    trend[i] = sum / static_cast<double>(std::min(i + 1, window));
+  }
+  return trend;
+}
 }  // namespace
 
 std::string training_curve_svg(const TrainingCurve& curve) {
@@ -42,10 +56,18 @@ std::string training_curve_svg(const TrainingCurve& curve) {
                     fmt::format("<text x=\"{}\" y=\"24\" font-size=\"16\">{}</text>\n", left, svg_escape(curve.title));
   if (rows.empty()) return svg + "<text x=\"70\" y=\"80\">no steps yet</text>\n</svg>\n";
 
+  // A long run's per-step cost is noisy (more so when N and K are drawn per
+  // step): its trailing mean is the line to read, and the y range follows it,
+  // so a few spikes do not flatten the validation line; the raw steps stay,
+  // faint and clipped to the plot.
+  const std::size_t window = smoothing_window(rows.size());
+  const std::vector<double> trend = trailing_mean(rows, window);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto& r : rows) {
-    lo = std::min({lo, r.training, r.kmeans});
-    hi = std::max({hi, r.training, r.kmeans});
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CurvePoint& r = rows[i];
+    const double training = window > 1 ? trend[i] : r.training;
+    lo = std::min({lo, training, r.kmeans});
+    hi = std::max({hi, training, r.kmeans});
     if (r.validation) lo = std::min(lo, *r.validation), hi = std::max(hi, *r.validation);
   }
   if (hi - lo < 1e-9) lo -= 0.5, hi += 0.5;
@@ -73,7 +95,7 @@ std::string training_curve_svg(const TrainingCurve& curve) {
                      top + plot_h / 2, svg_escape(curve.cost_label));
 
   // Each line, and where it ends.
-  auto polyline = [&](auto value_of, const char* colour, const char* css_class, const char* extra) {
+  auto polyline = [&](auto value_of, const char* colour, const char* css_class, const char* extra, int stroke = 2) {
     std::string points;
     std::optional<double> end;
     for (const auto& r : rows)
@@ -82,18 +104,31 @@ std::string training_curve_svg(const TrainingCurve& curve) {
         points += fmt::format("{:.1f},{:.1f} ", x(r.step), *end);
       }
     if (!points.empty())
-      svg += fmt::format("<polyline class=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\" {}/>\n",
-                         css_class, points, colour, extra);
+      svg += fmt::format("<polyline class=\"{}\" points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" {}/>\n",
+                         css_class, points, colour, stroke, extra);
     return end;
   };
-  const auto train_end = polyline([](const CurvePoint& r) { return std::optional<double>(r.training); }, "#bab0ac",
-                                  "training", "");
+  std::optional<double> train_end;
+  if (window > 1) {
+    svg += fmt::format("<clipPath id=\"plot-area\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n",
+                       left, top, plot_w, plot_h);
+    polyline([](const CurvePoint& r) { return std::optional<double>(r.training); }, "#e3dedb", "training-steps",
+             "clip-path=\"url(#plot-area)\"", 1);
+    std::size_t i = 0;
+    train_end = polyline([&](const CurvePoint&) { return std::optional<double>(trend[i++]); }, "#7f7f7f", "training",
+                         "");
+  } else {
+    train_end = polyline([](const CurvePoint& r) { return std::optional<double>(r.training); }, "#bab0ac", "training",
+                         "");
+  }
   const auto val_end = polyline([](const CurvePoint& r) { return r.validation; }, "#4e79a7", "validation", "");
   const auto km_end = polyline([](const CurvePoint& r) { return std::optional<double>(r.kmeans); }, "#e15759",
                                "kmeans", "stroke-dasharray=\"6 4\"");
 
   std::vector<EndLabel> labels;
-  labels.push_back({*train_end, "#7f7f7f", fmt::format("training {:.3f}", rows.back().training)});
+  labels.push_back({*train_end, "#7f7f7f",
+                    window > 1 ? fmt::format("training {:.3f} (mean of {})", trend.back(), window)
+                               : fmt::format("training {:.3f}", rows.back().training)});
   for (auto it = rows.rbegin(); it != rows.rend(); ++it)
     if (it->validation) {
       labels.push_back({*val_end, "#4e79a7", fmt::format("validation {:.3f}", *it->validation)});

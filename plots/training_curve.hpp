@@ -1,6 +1,8 @@
 // curve.svg: a training run's cost against step. Three lines: the training
-// cost (of each sampled batch), the greedy validation cost, and kmeans on the
-// same validation set (dashed); a marker on the best checkpoint. Each line is
+// cost (of each sampled batch; from 200 steps on, its trailing mean over a
+// hundredth of the run, the raw steps faint behind it), the greedy validation
+// cost, and kmeans on the same validation set (dashed); a marker on the best
+// checkpoint. Each line is
 // labelled at its end with its last value, the labels spread apart so they
 // never overprint, so the picture reads without a legend lookup.
 #pragma once

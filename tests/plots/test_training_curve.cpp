@@ -54,6 +54,22 @@ TEST(TrainingCurve, MarksTheBestCheckpointOnTheValidationLine) {
   EXPECT_FALSE(contains(plots::training_curve_svg(none), "class=\"best\""));
 }
 
+TEST(TrainingCurve, ALongNoisyRunDrawsItsTrailingMeanAndScalesToIt) {
+  plots::TrainingCurve curve;
+  curve.title = "fleet N=20..100 K=2..10";
+  // 1000 steps alternating 2 and 4 (mean 3), one spike of 100, validation 2.5, kmeans 2.6.
+  for (int step = 1; step <= 1000; ++step)
+    curve.points.push_back({static_cast<double>(step), step == 500 ? 100.0 : step % 2 ? 2.0 : 4.0,
+                            step % 100 == 0 ? std::optional<double>(2.5) : std::nullopt, 2.6});
+  const std::string svg = plots::training_curve_svg(curve);
+  EXPECT_TRUE(test::well_formed_svg(svg));
+  EXPECT_TRUE(contains(svg, "class=\"training-steps\"")) << "the raw steps";
+  EXPECT_TRUE(contains(svg, "training 3.000 (mean of 10)")) << "the trend's last value";
+  // The y axis follows the trend (about 2.5 to 12.7 around the spike's window), not the spike at 100.
+  EXPECT_FALSE(contains(svg, ">100<"));
+  EXPECT_FALSE(contains(svg, ">50<"));
+}
+
 TEST(TrainingCurve, NoStepsYetStillDraws) {
   plots::TrainingCurve empty;
   empty.title = "run";
