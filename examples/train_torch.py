@@ -9,8 +9,10 @@ with its defaults (learners/reward.hpp, learners/trainer.cpp):
     loss = -mean_m R_m sum_n log pi(a_mn)                             (Adam, gradient norm clipped to 1)
 Validation: the greedy allocation of the 128 instances of default_rng(20240101).random((128, N, 2)),
 mean R0' in unit-square units: the validation set of `mrta train`, so the two costs compare.
+--save FILE.agent writes the trained policy as an mrta `mlp` checkpoint (export_mlp), which
+`mrta solve --agent FILE.agent` and `mrta bench ... --agent FILE.agent` run in C++.
 
-    PYTHONPATH=build/python python3 examples/train_torch.py --steps 200
+    PYTHONPATH=build/python python3 examples/train_torch.py --steps 200 --save mlp.agent
 """
 import argparse
 import time
@@ -36,6 +38,7 @@ def parse_args(argv=None):
     p.add_argument("--validate-every", type=int, default=50, help="steps between validations")
     p.add_argument("--validation-size", type=int, default=128, help="validation instances")
     p.add_argument("--threads", type=int, default=0, help="planning threads (0: all cores)")
+    p.add_argument("--save", help="write the trained policy here as an mrta mlp checkpoint (.agent)")
     return p.parse_args(argv)
 
 
@@ -52,6 +55,17 @@ class MlpPolicy(torch.nn.Module):
 
     def forward(self, obs):
         return self.net(obs)
+
+
+def export_mlp(policy, path, robots):
+    """Writes `policy` as mrta's `mlp` agent: torch's Linear weight (out, in) is mrta's (in, out) transposed."""
+    linears = [layer for layer in policy.net if isinstance(layer, torch.nn.Linear)]
+    parameters = {}
+    for i, layer in enumerate(linears):
+        parameters[f"mlp.layer{i}.weight"] = layer.weight.detach().double().numpy().T
+        parameters[f"mlp.layer{i}.bias"] = layer.bias.detach().double().numpy()
+    options = {"hidden": str(linears[0].out_features), "layers": str(len(linears) - 1)}
+    mrta.save_agent(path, "mlp", parameters, robots=robots, options=options)
 
 
 def batch_reward(info, lam, penalty):
@@ -102,6 +116,9 @@ def main(argv=None):
             cost = validate(policy, val_env, 20240101, args.penalty)
             print(f"step {step}: train cost {info['cost'].mean():.4f}, validation cost {cost:.4f}, "
                   f"{step / train_seconds:.1f} steps/s", flush=True)
+    if args.save:
+        export_mlp(policy, args.save, args.robots)
+        print(f"wrote {args.save}")
     return policy
 
 

@@ -12,5 +12,6 @@ void bind_instance(py::module_& m);  // Instance, load_instance, generate
 void bind_env(py::module_& m);       // EnvCore: TaskAllocationEnv with NumPy in and out
 void bind_solve(py::module_& m);     // solve (mrta solve --json as a dict), score
 void bind_registry(py::module_& m);  // planners, allocators, agents
+void bind_agent(py::module_& m);     // agent_parameters, save_agent, agent_logits
 
 }  // namespace mrta::python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_mrta, m) {
   mrta::python::bind_env(m);
   mrta::python::bind_solve(m);
   mrta::python::bind_registry(m);
+  mrta::python::bind_agent(m);
 }
