@@ -7,8 +7,8 @@
 //     -> dict: cost float64 (M,) R0 in unit-square units, rc float64 (M,), degenerate bool (M,),
 //        route_sizes int64 (M, K), routes (list per instance of K lists, on request); with
 //        next_seed, also the next reset's obs, robots and scales.
-//   time_steps(actions, repeats, next_seed) -> seconds of each of `repeats` C++ steps
-//     (step i followed by reset(next_seed + i) when given), timed in C++ with no Python in the
+//   time_steps(actions, repeats, seeds) -> seconds of each of `repeats` C++ steps (step i
+//     followed by reset(seeds[i]) when seeds are given), timed in C++ with no Python in the
 //     loop: the baseline of python/bench/bench_vector_env.py.
 // step plans with the GIL released (and resets in the same release). Every
 // array returned is a fresh copy; the environment keeps no reference to it.
@@ -129,8 +129,11 @@ class EnvCore {
     return out;
   }
 
-  std::vector<double> time_steps(py::handle actions, int repeats, std::optional<std::uint64_t> next_seed) {
+  std::vector<double> time_steps(py::handle actions, int repeats, std::optional<std::vector<std::uint64_t>> seeds) {
     if (!has_reset_) throw Error("environment: step() called before reset()");
+    if (seeds && static_cast<int>(seeds->size()) != repeats)
+      throw py::value_error("seeds must hold one seed per repeat (" + std::to_string(repeats) + "), got " +
+                            std::to_string(seeds->size()));
     const Labels labels = labels_from(actions, "actions", "(M, N)", env_.batch(), env_.waypoints(), env_.robots(),
                                       env_.problem().depot == DepotKind::shared ? env_.problem().depot_index : -1);
     std::vector<double> seconds;
@@ -138,7 +141,7 @@ class EnvCore {
     for (int i = 0; i < repeats; ++i) {
       const auto start = std::chrono::steady_clock::now();
       env_.step(labels);
-      if (next_seed) env_.reset(*next_seed + static_cast<std::uint64_t>(i));
+      if (seeds) env_.reset((*seeds)[static_cast<std::size_t>(i)]);
       seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     return seconds;
@@ -179,7 +182,7 @@ void bind_env(py::module_& m) {
       .def("reset", &EnvCore::reset, py::arg("seed"))
       .def("step", &EnvCore::step, py::arg("actions"), py::arg("probabilities") = py::none(), py::arg("routes") = false,
            py::arg("next_seed") = py::none())
-      .def("time_steps", &EnvCore::time_steps, py::arg("actions"), py::arg("repeats"), py::arg("next_seed") = py::none())
+      .def("time_steps", &EnvCore::time_steps, py::arg("actions"), py::arg("repeats"), py::arg("seeds") = py::none())
       .def_property_readonly("num_envs", [](const EnvCore& e) { return e.env().batch(); })
       .def_property_readonly("waypoints", [](const EnvCore& e) { return e.env().waypoints(); })
       .def_property_readonly("robots", [](const EnvCore& e) { return e.env().robots(); })

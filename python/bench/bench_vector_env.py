@@ -3,10 +3,13 @@
 At M=32, N=100, K=3, two-opt, random labels (benchmarks/bench_env.cpp's BM_EnvStep), on
 --threads planning threads, in one process, in alternating rounds so both see the same load:
     cpp step          TaskAllocationEnv::step alone, timed in C++ (BM_EnvStep's loop)
-    cpp step+reset    step, then the reset that SAME_STEP autoreset does, timed in C++
+    cpp step+reset    step, then the reset that SAME_STEP autoreset does (the same seeds, so
+                      the same instances and tours as python step's), timed in C++
     python step       VectorEnv.step: argument checks, step + reset with the GIL released,
                       the returned arrays, timed around the Python call
-Prints each one's median ms per step and python / (cpp step+reset) - 1, the Python overhead.
+    python step, no reset   VectorEnv.step with autoreset_mode DISABLED: the same without the reset
+Prints each one's median ms per step and the Python overheads: python step / (cpp step+reset) - 1
+and (python step, no reset) / (cpp step) - 1.
 
     PYTHONPATH=build/python python3 python/bench/bench_vector_env.py --rounds 20 --repeats 20
 """
@@ -17,6 +20,7 @@ import time
 import numpy as np
 
 import mrta
+from mrta import vector_env as vector_env_module
 
 
 def main():
@@ -28,25 +32,32 @@ def main():
 
     m, n, k = 32, 100, 3
     env = mrta.VectorEnv(num_envs=m, waypoints=n, robots=k, threads=args.threads, seed=1)
+    kept = mrta.VectorEnv(num_envs=m, waypoints=n, robots=k, threads=args.threads, seed=1,
+                          autoreset_mode=mrta.AutoresetMode.DISABLED)
     core = mrta.EnvCore(num_envs=m, waypoints=n, robots=k, objective="sum", min_per_robot=1, depot=None,
                         starts=None, open=False, planner="two-opt", distribution="uniform", features="xy",
                         kappa=4, threads=args.threads)
     actions = np.random.default_rng(2).integers(0, k, size=(m, n))
-    env.reset()
-    core.reset(1)
-    times = {"cpp step": [], "cpp step+reset": [], "python step": []}
-    for _ in range(args.rounds):
+    kept.reset()
+    times = {"cpp step": [], "cpp step+reset": [], "python step": [], "python step, no reset": []}
+    for r in range(args.rounds):
+        core.reset(1)  # the instances `kept` steps on
         times["cpp step"] += core.time_steps(actions, args.repeats)
-        times["cpp step+reset"] += core.time_steps(actions, args.repeats, next_seed=len(times["cpp step+reset"]) + 2)
-        for _ in range(args.repeats):
-            start = time.perf_counter()
-            env.step(actions)
-            times["python step"].append(time.perf_counter() - start)
+        seed = 100 + r  # this round's instances: env.reset(seed), then its autoresets
+        env.reset(seed=seed)
+        core.reset(seed)
+        autoreset_seeds = [vector_env_module._derive(seed, e) for e in range(1, args.repeats + 1)]
+        times["cpp step+reset"] += core.time_steps(actions, args.repeats, seeds=autoreset_seeds)
+        for name, vector_env in (("python step", env), ("python step, no reset", kept)):
+            for _ in range(args.repeats):
+                start = time.perf_counter()
+                vector_env.step(actions)
+                times[name].append(time.perf_counter() - start)
     medians = {name: statistics.median(t) * 1e3 for name, t in times.items()}
     for name, ms in medians.items():
-        print(f"{name:15s} median {ms:.3f} ms over {len(times[name])} steps")
-    overhead = medians["python step"] / medians["cpp step+reset"] - 1
-    print(f"python overhead over cpp step+reset: {100 * overhead:+.1f} % (threads={args.threads})")
+        print(f"{name:22s} median {ms:.3f} ms over {len(times[name])} steps")
+    for python, cpp in (("python step", "cpp step+reset"), ("python step, no reset", "cpp step")):
+        print(f"{python} over {cpp}: {100 * (medians[python] / medians[cpp] - 1):+.1f} % (threads={args.threads})")
 
 
 if __name__ == "__main__":

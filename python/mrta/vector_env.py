@@ -1,9 +1,11 @@
 """mrta.VectorEnv: M one-shot task-allocation episodes per step, shaped like Gymnasium's VectorEnv.
 
 An episode is one allocation: reset gives M instances, step(actions) plans and scores
-one allocation of each, and every episode terminates there. Autoreset is SAME_STEP
-(metadata["autoreset_mode"]): the obs that step returns are M new instances, drawn
-in the same call, and info["final_obs"] is the observation that was just scored.
+one allocation of each, and every episode terminates there. Autoreset (metadata["autoreset_mode"]):
+    SAME_STEP (default)  the obs that step returns are M new instances, drawn in the same
+                         call; info["final_obs"] is the observation that was just scored
+    DISABLED             step keeps the instances (its obs: a copy of them); the next step
+                         scores another allocation of the same ones, reset() draws new ones
 
 Shapes (M = num_envs, N = waypoints, K = robots, F waypoint features, G = 6):
     obs                  float32 (M, N, F)   waypoint features, unit square (env/features.hpp)
@@ -18,6 +20,7 @@ Shapes (M = num_envs, N = waypoints, K = robots, F waypoint features, G = 6):
     info["route_sizes"]  int64   (M, K)      waypoints per robot
     info["routes"]       list (M) of K lists of waypoint indices, with step(..., routes=True)
     info["final_obs"], info["final_robots"], info["final_scales"]: the scored episode's obs, robots, scales
+                                             (SAME_STEP only)
 Every array returned is new: the env never writes into an array it returned.
 
 Seeds: reset(seed=s) draws the instances of numpy.random.default_rng(s).random((M, N, 2));
@@ -60,14 +63,17 @@ class VectorEnv:
     starts=(K, 2) unit-square docks, or starts="random" for new docks per instance).
     distribution: "uniform", "clustered" or "mixed"; features: "xy" (F=2) or "relative" (F=8).
     threads: planning threads (0: all cores); results do not depend on it.
+    autoreset_mode: AutoresetMode.SAME_STEP or AutoresetMode.DISABLED (see the module's docstring).
     """
 
-    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
     render_mode = None
 
     def __init__(self, num_envs=32, waypoints=50, robots=3, objective="sum", depot=None, starts=None,
                  planner="two-opt", distribution="uniform", features="xy", min_per_robot=1, open=False,
-                 kappa=4, threads=0, seed=None):
+                 kappa=4, threads=0, seed=None, autoreset_mode=AutoresetMode.SAME_STEP):
+        if autoreset_mode not in (AutoresetMode.SAME_STEP, AutoresetMode.DISABLED):
+            raise ValueError(f"autoreset_mode must be AutoresetMode.SAME_STEP or DISABLED, got {autoreset_mode!r}")
+        self.metadata = {"autoreset_mode": autoreset_mode, "render_modes": []}
         self._core = _mrta.EnvCore(
             num_envs=_positive_int("num_envs", num_envs), waypoints=_positive_int("waypoints", waypoints),
             robots=_positive_int("robots", robots), objective=objective,
@@ -102,18 +108,25 @@ class VectorEnv:
         return obs, {"robots": robots, "scales": scales}
 
     def step(self, actions, probabilities=None, routes=False):
-        """Plan and score `actions` (int (M, N)); probabilities (M, N, K) feed Rc. Then autoreset."""
+        """Plan and score `actions` (int (M, N)); probabilities (M, N, K) feed Rc. Then SAME_STEP autoresets."""
         if self._obs is None:
             raise _mrta.Error("environment: step() called before reset()")
-        out = self._core.step(actions, probabilities, routes, self._upcoming_seed())
-        self._resets += 1
-        info = {key: out[key] for key in ("cost", "rc", "degenerate", "route_sizes", "robots", "scales")}
+        m = self.num_envs
+        if self.metadata["autoreset_mode"] == AutoresetMode.DISABLED:
+            out = self._core.step(actions, probabilities, routes, None)
+            info = {key: out[key] for key in ("cost", "rc", "degenerate", "route_sizes")}
+            info["robots"], info["scales"] = self._robots.copy(), self._scales.copy()
+            obs = self._obs.copy()
+        else:
+            out = self._core.step(actions, probabilities, routes, self._upcoming_seed())
+            self._resets += 1
+            info = {key: out[key] for key in ("cost", "rc", "degenerate", "route_sizes", "robots", "scales")}
+            info["final_obs"], info["final_robots"], info["final_scales"] = self._obs, self._robots, self._scales
+            self._obs, self._robots, self._scales = out["obs"], out["robots"], out["scales"]
+            obs = self._obs
         if routes:
             info["routes"] = out["routes"]
-        info["final_obs"], info["final_robots"], info["final_scales"] = self._obs, self._robots, self._scales
-        self._obs, self._robots, self._scales = out["obs"], out["robots"], out["scales"]
-        m = self.num_envs
-        return out["obs"], -out["cost"], np.ones(m, dtype=bool), np.zeros(m, dtype=bool), info
+        return obs, -out["cost"], np.ones(m, dtype=bool), np.zeros(m, dtype=bool), info
 
     def close(self):
         """Nothing to release: the C++ workers stop when the env is collected."""

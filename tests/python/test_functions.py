@@ -1,6 +1,7 @@
 """mrta.solve equals `mrta solve --json`; score, generate, load_instance and the registries."""
 import numpy as np
 import pytest
+from conftest import SOURCE_DIR
 
 import mrta
 
@@ -25,6 +26,14 @@ def same_plan(python_plan, cli_plan):
 ])
 def test_solve_equals_the_cli(cli_json, python_args, cli_args):
     same_plan(mrta.solve(**python_args), cli_json(*cli_args))
+
+
+def test_solve_of_a_scenario_on_grid_distances_equals_the_cli(cli_json):
+    scenario = str(SOURCE_DIR / "docs" / "scenarios" / "warehouse.json")
+    plan = mrta.solve(scenario=scenario, from_starts=True, distance="grid", allocator="search", search_budget="20")
+    same_plan(plan, cli_json("--scenario", scenario, "--from-starts", "--distance", "grid", "--allocator", "search",
+                             "--search-budget", 20))
+    assert plan["scenario"] == scenario and plan["grid_resolution"] == 0.1
 
 
 def test_solve_of_an_array_equals_the_cli_on_its_file(cli_json, tmp_path):

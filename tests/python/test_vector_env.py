@@ -151,3 +151,18 @@ def test_step_releases_the_gil():
     assert t1 - t0 > 0.02, "the step was too short to tell"
     inside = sum(t0 < t < t1 for t in ticks)
     assert inside >= 3, f"the main thread ran {inside} times during a {1e3 * (t1 - t0):.0f} ms step"
+
+
+def test_autoreset_disabled_keeps_the_instances_until_reset():
+    env = mrta.VectorEnv(num_envs=M, waypoints=N, robots=K, seed=2, autoreset_mode=mrta.AutoresetMode.DISABLED)
+    mrta.check_env(env)
+    obs, _ = env.reset(seed=2)
+    same, _, terminated, _, info = env.step(random_actions(0))
+    again, _, _, _, _ = env.step(random_actions(1))
+    assert same is not obs and again is not same and terminated.all() and "final_obs" not in info
+    np.testing.assert_array_equal(same, obs)
+    np.testing.assert_array_equal(again, obs)
+    fresh, _ = env.reset()
+    assert not np.array_equal(fresh, obs)
+    with pytest.raises(ValueError, match="autoreset_mode"):
+        mrta.VectorEnv(num_envs=M, waypoints=N, robots=K, autoreset_mode=mrta.AutoresetMode.NEXT_STEP)
