@@ -13,9 +13,11 @@
 #include <string_view>
 #include <vector>
 
+#include "agents/parameter_budget.hpp"
 #include "agents/registry.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
+#include "env/json_file.hpp"
 
 namespace mrta {
 
@@ -88,7 +90,17 @@ class CheckpointReader {
     if (!read(text.data(), header_bytes)) fail("cannot read the checkpoint header");
     parse_header(text);
     data_bytes_ = size_ - prefix_bytes - header_bytes;
+    // The header's shapes must account for the file's values exactly, before anything is built from it.
+    std::uint64_t values = 0;  // stops growing once past the file's, so it cannot overflow
+    for (const ParamShape& p : header_.params)
+      if (values <= data_bytes_ / 8) values += static_cast<std::uint64_t>(p.rows * p.cols);
+    if (data_bytes_ != values * 8)
+      fail((data_bytes_ < values * 8 ? "truncated: " : "corrupt: ") + std::to_string(data_bytes_) +
+           " bytes of parameter values, the header's parameters need " + std::to_string(values * 8));
   }
+
+  // The parameter values the file holds: the most an agent built from its header may allocate.
+  std::uint64_t value_count() const { return data_bytes_ / 8; }
 
   const Header& header() const { return header_; }
 
@@ -162,14 +174,19 @@ class CheckpointReader {
 
   void parse_header(const std::string& text) {
     try {
-      const auto j = nlohmann::json::parse(text);
+      const auto j = parse_json_text(text, path_.string() + ": bad checkpoint header");
       header_.agent = j.at("agent").get<std::string>();
       header_.dims.features = j.at("features").get<int>();
       header_.dims.robots = j.at("robots").get<int>();
       header_.options = j.at("options").get<AgentOptions>();
-      for (const auto& p : j.at("parameters"))
-        header_.params.push_back({p.at("name").get<std::string>(), p.at("rows").get<Eigen::Index>(),
-                                  p.at("cols").get<Eigen::Index>()});
+      for (const auto& p : j.at("parameters")) {
+        // Each side at most 2^31, so rows·cols and their sum cannot overflow.
+        const auto rows = p.at("rows").get<std::int64_t>(), cols = p.at("cols").get<std::int64_t>();
+        constexpr std::int64_t side = std::int64_t{1} << 31;
+        if (rows < 0 || cols < 0 || rows > side || cols > side)
+          fail("bad checkpoint header: a parameter of " + std::to_string(rows) + "×" + std::to_string(cols));
+        header_.params.push_back({p.at("name").get<std::string>(), rows, cols});
+      }
       if (j.contains("waypoint_features")) header_.waypoint_features = j["waypoint_features"].get<std::vector<std::string>>();
       if (j.contains("robot_features")) header_.robot_features = j["robot_features"].get<std::vector<std::string>>();
       if (j.contains("trained")) header_.trained = trained_for_from_json(j["trained"], path_.string());
@@ -216,6 +233,9 @@ std::unique_ptr<Agent> load_agent(const std::filesystem::path& path) {
   std::unique_ptr<Agent> agent;
   try {
     const Header& h = reader.header();
+    // Options such as hidden=4096 may ask for more than the file holds: refused before allocating.
+    const ParameterBudget budget(reader.value_count(), "the header's options build an agent with more parameters than "
+                                                       "the file's " + std::to_string(reader.value_count()) + " values");
     agent = make_agent(h.agent, h.dims, h.options);
   } catch (const Error& e) {
     reader.fail(e.what());

@@ -1,11 +1,12 @@
 #include "agents/layer_norm.hpp"
 
+#include "agents/parameter_budget.hpp"
 #include "agents/row_tasks.hpp"
 
 namespace mrta {
 
 LayerNorm::LayerNorm(int dim)
-    : gain(RowMatrix::Ones(1, dim)), bias(RowMatrix::Zero(1, dim)),
+    : gain((claim_parameters(2 * static_cast<std::uint64_t>(dim)), RowMatrix::Ones(1, dim))), bias(RowMatrix::Zero(1, dim)),
       gain_grad(RowMatrix::Zero(1, dim)), bias_grad(RowMatrix::Zero(1, dim)) {}
 
 void LayerNorm::forward(const RowMatrix& x, RowMatrix& y, WorkerPool* pool) {

@@ -2,10 +2,13 @@
 
 #include <cmath>
 
+#include "agents/parameter_budget.hpp"
+
 namespace mrta {
 
 Linear::Linear(int inputs, int outputs)
-    : weight(RowMatrix::Zero(inputs, outputs)),
+    : weight((claim_parameters((static_cast<std::uint64_t>(inputs) + 1) * static_cast<std::uint64_t>(outputs)),
+              RowMatrix::Zero(inputs, outputs))),
       bias(RowMatrix::Zero(1, outputs)),
       weight_grad(RowMatrix::Zero(inputs, outputs)),
       bias_grad(RowMatrix::Zero(1, outputs)) {}

@@ -134,7 +134,7 @@ void add_bench(CLI::App& app) {
     const auto rows = bench::run_suite(args->suite, def, args->quiet);
     const std::string table = bench::bench_markdown(rows);
     const std::filesystem::path out(args->out);
-    std::filesystem::create_directories(out);
+    create_folder(out);
     const auto csv = out / (args->suite + ".csv");
     write_file_atomically(csv, bench::bench_csv(rows));
     write_file_atomically(out / (args->suite + ".md"), provenance(*args) + table);

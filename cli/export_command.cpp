@@ -38,9 +38,7 @@ void add_export(CLI::App& app) {
   nav2->callback([args] {
     const rollout::Scenario scenario = rollout::load_scenario(args->scenario);
     const rollout::RolloutPlan plan = rollout::read_plan(args->plan, scenario);
-    std::error_code ec;
-    std::filesystem::create_directories(args->out, ec);
-    if (ec) throw Error(args->out + ": cannot create the folder: " + ec.message());
+    create_folder(args->out);
     rollout::GridDef grid_def = rollout::RolloutDef{}.grid;
     grid_def.resolution = args->resolution;
     const rollout::OccupancyGrid grid(scenario, grid_def);

@@ -126,8 +126,8 @@ void plot_routes(const PlotArgs& args) {
   problem.robots = static_cast<int>(robots);
   try {
     problem.objective = parse_objective(plan.string("objective"));
-  } catch (const Error& e) {
-    plan.fail(e.what());
+  } catch (const Error&) {
+    plan.fail("\"objective\" is " + json_excerpt(document["objective"]) + " (known: sum, max)");
   }
   const std::string depot = plan.string("depot");
   long long depot_index = -1;
@@ -135,7 +135,7 @@ void plot_routes(const PlotArgs& args) {
     problem.depot = DepotKind::starts;
   } else if (depot != "none") {
     if (text::parse_integer(depot, depot_index) != text::NumberStatus::ok || depot_index < 0)
-      plan.fail("\"depot\" is \"" + depot + "\", expected \"none\", \"starts\" or a waypoint index");
+      plan.fail("\"depot\" is " + json_excerpt(document["depot"]) + ", expected \"none\", \"starts\" or a waypoint index");
     problem.depot = DepotKind::shared;
   }
   if (!plan.need("open").is_boolean()) plan.fail("\"open\" must be true or false");

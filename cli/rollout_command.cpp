@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
+#include "env/json_file.hpp"
 #include "env/rollout/rollout.hpp"
 #include "plots/rollout_map.hpp"
 
@@ -93,7 +94,7 @@ void add_rollout(CLI::App& app) {
     if (!args->plot.empty()) write_file_atomically(args->plot, plots::rollout_svg(scenario, report));
     if (!args->trace.empty()) write_file_atomically(args->trace, rollout::trace_csv(report));
     if (args->json)
-      std::cout << rollout::to_json(report).dump() << "\n";
+      std::cout << dump_json(rollout::to_json(report)) << "\n";
     else
       print_summary(report);
   });

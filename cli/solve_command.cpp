@@ -14,6 +14,7 @@
 #include "cli/route_picture.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
+#include "env/json_file.hpp"
 #include "env/generators.hpp"
 #include "env/loaders.hpp"
 #include "env/rollout/grid.hpp"
@@ -293,7 +294,7 @@ void add_solve(CLI::App& app) {
       write_file_atomically(args->plot, route_picture(instance, def.problem, solution.plan, title, map));
     }
     if (args->json)
-      std::cout << to_json(instance, def, *args, solution).dump() << "\n";
+      std::cout << dump_json(to_json(instance, def, *args, solution)) << "\n";
     else
       print_summary(instance, def, *args, solution);
   });

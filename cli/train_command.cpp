@@ -16,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "cli/config_file.hpp"
 #include "env/error.hpp"
+#include "env/json_file.hpp"
 #include "learners/trainer.hpp"
 #include "solvers/allocator.hpp"
 
@@ -121,7 +122,7 @@ const std::vector<FlagKeys>& recorded_flags() {
 // On --resume: every flag given on the command line must agree with the run's recorded settings.
 void check_resume_flags(const CLI::App& cmd, const TrainArgs& args, const TrainDef& saved, const std::string& config) {
   const TrainDef given = def_from_flags(args);
-  const auto mine = nlohmann::json::parse(train_def_json(given)), theirs = nlohmann::json::parse(train_def_json(saved));
+  const auto mine = parse_json_text(train_def_json(given), "--flags"), theirs = parse_json_text(train_def_json(saved), config);
   auto refuse = [&](const std::string& flag, const std::string& value, const std::string& recorded) {
     throw Error(fmt::format("{} {}: the run in {} was trained with {}; a resumed run keeps its settings (only --steps "
                             "and --threads may change)",
@@ -132,7 +133,7 @@ void check_resume_flags(const CLI::App& cmd, const TrainArgs& args, const TrainD
     for (const char* key : keys)
       if (mine.at(key) != theirs.at(key)) {
         std::string recorded;
-        for (const char* k : keys) recorded += (recorded.empty() ? "" : ", ") + std::string(k) + " " + theirs.at(k).dump();
+        for (const char* k : keys) recorded += (recorded.empty() ? "" : ", ") + std::string(k) + " " + json_excerpt(theirs.at(k));
         refuse(flag, cmd.get_option(flag)->as<std::string>(), recorded);
       }
   }

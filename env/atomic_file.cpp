@@ -1,9 +1,15 @@
 #include "env/atomic_file.hpp"
 
-#include <atomic>
-#include <cstdio>
-#include <system_error>
+#include <signal.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <limits>
+#include <string_view>
+#include <system_error>
 
 #include "env/error.hpp"
 
@@ -30,6 +36,46 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
   if (error) fail("cannot replace file (" + error.message() + ")");
+}
+
+void create_folder(const std::filesystem::path& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw Error(dir.string() + ": cannot create the folder (" + error.message() + ")");
+}
+
+namespace {
+// The pid of a temporary's name "<name>.tmp.<pid>.<n>", or 0 for any other name.
+long temporary_pid(std::string_view name) {
+  const auto tmp = name.rfind(".tmp.");
+  if (tmp == std::string_view::npos) return 0;
+  std::string_view rest = name.substr(tmp + 5);
+  const auto dot = rest.find('.');
+  if (dot == std::string_view::npos || dot == 0 || dot + 1 == rest.size()) return 0;
+  long pid = 0;
+  unsigned long counter = 0;
+  const std::string_view pid_text = rest.substr(0, dot), counter_text = rest.substr(dot + 1);
+  const auto [pid_end, pid_error] = std::from_chars(pid_text.data(), pid_text.data() + pid_text.size(), pid);
+  const auto [n_end, n_error] = std::from_chars(counter_text.data(), counter_text.data() + counter_text.size(), counter);
+  if (pid_error != std::errc() || pid_end != pid_text.data() + pid_text.size() || n_error != std::errc() ||
+      n_end != counter_text.data() + counter_text.size() || pid <= 0)
+    return 0;
+  return pid;
+}
+
+bool running(long pid) {
+  if (pid > std::numeric_limits<pid_t>::max()) return false;  // no such process can exist
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+}  // namespace
+
+void remove_stale_temporaries(const std::filesystem::path& dir) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const long pid = temporary_pid(entry.path().filename().string());
+    if (pid > 0 && pid != ::getpid() && !running(pid) && entry.is_regular_file(error))
+      std::filesystem::remove(entry.path(), error);
+  }
 }
 
 }  // namespace mrta

@@ -1,5 +1,9 @@
-// CSV instances: one "x,y" row per waypoint, an optional header row first.
+// CSV instances: one "x,y" row per waypoint, an optional header row first
+// naming the columns "x" and "y" in either order (so "y,x" reads correctly).
+#include <algorithm>
 #include <array>
+#include <cctype>
+#include <string>
 #include <vector>
 
 #include "env/load_points.hpp"
@@ -17,6 +21,24 @@ bool is_header(const std::vector<std::string_view>& fields) {
     if (field.empty() || text::parse_double(field, ignored) != text::NumberStatus::not_a_number) return false;
   return true;
 }
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+// The column of y in a header row: 1 for "x,y", 0 for "y,x" (names case-insensitive);
+// any other header is an error quoting (a prefix of) it.
+int y_column(std::string_view row, const std::vector<std::string_view>& fields, const std::string& source, int line) {
+  if (fields.size() == 2) {
+    const std::string first = lower(fields[0]), second = lower(fields[1]);
+    if (first == "x" && second == "y") return 1;
+    if (first == "y" && second == "x") return 0;
+  }
+  const std::string shown = row.size() > 40 ? std::string(row.substr(0, 37)) + "..." : std::string(row);
+  text::fail(source, line, "header '" + shown + "' is not x,y (the columns are x and y, in either order)");
+}
 }  // namespace
 
 Points load_csv_points(const std::filesystem::path& path) {
@@ -26,6 +48,7 @@ Points load_csv_points(const std::filesystem::path& path) {
 
   std::vector<std::array<double, 2>> rows;
   bool first = true;
+  int y = 1;  // the column of y; x is the other one
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const int line = static_cast<int>(i) + 1;
     const std::string_view row = text::trim(lines[i]);
@@ -33,12 +56,15 @@ Points load_csv_points(const std::filesystem::path& path) {
     const auto fields = text::split_on(row, ',');
     const bool header = first && is_header(fields);
     first = false;
-    const std::string count = std::to_string(fields.size());
-    if (header && fields.size() != 2) text::fail(source, line, "header has " + count + " fields, expected 2 (x,y)");
-    if (header) continue;
-    if (fields.size() != 2) text::fail(source, line, "expected 2 fields (x,y), got " + count);
-    rows.push_back({text::require_double(fields[0], source, line, "x"),
-                    text::require_double(fields[1], source, line, "y")});
+    if (header) {
+      y = y_column(row, fields, source, line);
+      continue;
+    }
+    if (fields.size() != 2)
+      text::fail(source, line, "expected 2 fields (" + std::string(y == 1 ? "x,y" : "y,x") + "), got " +
+                                   std::to_string(fields.size()));
+    rows.push_back({text::require_coordinate(fields[1 - y], source, line, "x"),
+                    text::require_coordinate(fields[y], source, line, "y")});
   }
 
   Points points(static_cast<Eigen::Index>(rows.size()), 2);

@@ -1,5 +1,7 @@
 #include "env/distance.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "env/error.hpp"
@@ -48,8 +50,22 @@ double tsplib_distance(EdgeWeightType type, double xi, double yi, double xj, dou
   return 0.0;
 }
 
+namespace {
+// The most points a dense matrix is built for (7.2 GB of doubles): beyond it a
+// clear error, not bad_alloc (docs/input-limits.md).
+constexpr Eigen::Index max_matrix_points = 30000;
+
+std::size_t checked_entries(const Points& points) {
+  if (points.rows() > max_matrix_points)
+    throw Error(fmt::format("{} points need a {}×{} distance matrix ({:.0f} GB): at most {} points", points.rows(),
+                            points.rows(), points.rows(), 8e-9 * static_cast<double>(points.rows() * points.rows()),
+                            max_matrix_points));
+  return static_cast<std::size_t>(points.rows() * points.rows());
+}
+}  // namespace
+
 DistanceMatrix::DistanceMatrix(const Points& points, Metric metric, EdgeWeightType type)
-    : n_(static_cast<int>(points.rows())), d_(static_cast<std::size_t>(n_) * n_, 0.0) {
+    : n_(static_cast<int>(points.rows())), d_(checked_entries(points), 0.0) {
   for (int i = 0; i < n_; ++i)
     for (int j = i + 1; j < n_; ++j) {
       const double d = metric == Metric::euclidean

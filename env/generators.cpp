@@ -7,8 +7,14 @@
 
 namespace mrta {
 
+namespace {
+// The most points one draw makes (160 MB): a mistyped size is an error, not bad_alloc.
+constexpr int max_points = 10'000'000;
+}  // namespace
+
 Points uniform_points(int n, Pcg64& rng) {
   if (n < 0) throw Error("uniform_points: n must be >= 0, got " + std::to_string(n));
+  if (n > max_points) throw Error("random points: " + std::to_string(n) + " is more than " + std::to_string(max_points));
   Points points(n, 2);
   // Row by row, as NumPy fills a C-ordered (n, 2) array.
   for (int i = 0; i < n; ++i) {
@@ -34,6 +40,7 @@ void check(int n, const ClusteredDef& def) {
   if (!(def.spread > 0.0 && std::isfinite(def.spread)))
     throw Error("clustered instance: spread must be a finite number > 0, got " + std::to_string(def.spread));
   if (n < 0) throw Error("clustered instance: n must be >= 0, got " + std::to_string(n));
+  if (n > max_points) throw Error("random points: " + std::to_string(n) + " is more than " + std::to_string(max_points));
 }
 }  // namespace
 

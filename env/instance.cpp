@@ -1,25 +1,32 @@
 #include "env/instance.hpp"
 
-#include <cmath>
 
+#include "env/coordinates.hpp"
 #include "env/error.hpp"
 
 namespace mrta {
 
-namespace {
-void require_finite(const Points& points, const std::string& source, const char* what) {
-  for (Eigen::Index i = 0; i < points.rows(); ++i)
-    for (int c = 0; c < 2; ++c)
-      if (!std::isfinite(points(i, c)))
-        throw Error(source + ": " + what + " " + std::to_string(i) + " has a non-finite coordinate (" +
-                    (std::isnan(points(i, c)) ? "NaN" : "infinite") + ")");
+std::string_view to_string(EdgeWeightType type) {
+  switch (type) {
+    case EdgeWeightType::euc_2d: return "EUC_2D";
+    case EdgeWeightType::ceil_2d: return "CEIL_2D";
+    case EdgeWeightType::att: return "ATT";
+    case EdgeWeightType::geo: return "GEO";
+  }
+  return "EUC_2D";
 }
-}  // namespace
+
+std::optional<EdgeWeightType> edge_weight_type_named(std::string_view name) {
+  for (const EdgeWeightType type : {EdgeWeightType::euc_2d, EdgeWeightType::ceil_2d, EdgeWeightType::att, EdgeWeightType::geo})
+    if (to_string(type) == name) return type;
+  return std::nullopt;
+}
 
 void validate(const Instance& instance, const std::string& source) {
   if (instance.waypoints.rows() == 0) throw Error(source + ": the instance has no waypoints");
-  require_finite(instance.waypoints, source, "waypoint");
-  require_finite(instance.starts, source, "start");
+  check_coordinates(instance.waypoints, source, "waypoint");
+  check_coordinates(instance.starts, source, "start");
+  check_extent(instance.waypoints, instance.starts, source);
 }
 
 Normalisation Normalisation::fit(const Points& waypoints) {

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace mrta {
 
@@ -11,6 +13,10 @@ using Points = Eigen::Matrix<double, Eigen::Dynamic, 2>;  // one row per point: 
 
 // TSPLIB's EDGE_WEIGHT_TYPE: how `--distance tsplib` rounds a distance.
 enum class EdgeWeightType { euc_2d, ceil_2d, att, geo };
+
+std::string_view to_string(EdgeWeightType type);  // TSPLIB's spelling: "EUC_2D", "CEIL_2D", "ATT", "GEO"
+// The type spelt `name` (upper case, as TSPLIB writes it); nullopt for any other.
+std::optional<EdgeWeightType> edge_weight_type_named(std::string_view name);
 
 struct Instance {
   std::string name;
@@ -21,8 +27,10 @@ struct Instance {
   int size() const { return static_cast<int>(waypoints.rows()); }
 };
 
-// Throws mrta::Error naming `source` if the instance is empty or any coordinate
-// (waypoint or start) is NaN or infinite. Duplicate waypoints are legal.
+// Throws mrta::Error naming `source` if the instance is empty, any coordinate
+// (waypoint or start) is outside env/coordinates.hpp's range (NaN, infinite or
+// beyond ±1e150), or the points span more than 0 but less than 1e-150.
+// Duplicate waypoints are legal.
 void validate(const Instance& instance, const std::string& source);
 
 // Maps an instance into the unit square: each axis is translated by its

@@ -12,7 +12,8 @@ namespace mrta {
 // A JSON list [[x, y], ...], or an object holding one under "starts".
 Points load_json_starts(const std::filesystem::path& path);
 
-// CSV rows "x,y", an optional header row first, blank lines skipped.
+// CSV rows "x,y", blank lines skipped; an optional header row first, "x,y" or
+// "y,x" (the columns by name), anything else an error.
 Points load_csv_points(const std::filesystem::path& path);
 
 }  // namespace mrta

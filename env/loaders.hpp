@@ -3,8 +3,9 @@
 //
 // Formats:
 //   TSPLIB  .tsp   NODE_COORD_SECTION with EDGE_WEIGHT_TYPE EUC_2D, CEIL_2D, ATT or GEO
-//   JSON    .json  {"name": "...", "waypoints": [[x, y], ...], "starts": [[x, y], ...]?}
-//   CSV     .csv   one "x,y" row per waypoint, optional header row
+//   JSON    .json  {"name": "...", "waypoints": [[x, y], ...], "starts": [[x, y], ...]?,
+//                   "edge_weight_type": "EUC_2D"|"CEIL_2D"|"ATT"|"GEO"?}
+//   CSV     .csv   one "x,y" row per waypoint, optional header row "x,y" or "y,x"
 #pragma once
 
 #include <filesystem>

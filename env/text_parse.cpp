@@ -8,6 +8,7 @@
 #include <memory>
 #include <system_error>
 
+#include "env/coordinates.hpp"
 #include "env/error.hpp"
 
 namespace mrta::text {
@@ -114,6 +115,12 @@ double require_double(std::string_view field, const std::string& source, int lin
     case NumberStatus::out_of_range: fail(source, line, quoted + " is out of range");
   }
   fail(source, line, quoted + " is not a number");
+}
+
+double require_coordinate(std::string_view field, const std::string& source, int line, const std::string& what) {
+  const double value = require_double(field, source, line, what);
+  check_coordinate(value, source, line, what);
+  return value;
 }
 
 }  // namespace mrta::text

@@ -40,4 +40,7 @@ NumberStatus parse_integer(std::string_view field, long long& value);
 // (or "is not finite", "is out of range").
 double require_double(std::string_view field, const std::string& source, int line, const std::string& what);
 
+// require_double, then check_coordinate (env/coordinates.hpp): finite and within ±1e150.
+double require_coordinate(std::string_view field, const std::string& source, int line, const std::string& what);
+
 }  // namespace mrta::text

@@ -40,11 +40,7 @@ int parse_dimension(const std::string& value, const std::string& source, int lin
 }
 
 EdgeWeightType parse_edge_weight_type(const std::string& value, const std::string& source, int line) {
-  const std::string type = upper(value);
-  if (type == "EUC_2D") return EdgeWeightType::euc_2d;
-  if (type == "CEIL_2D") return EdgeWeightType::ceil_2d;
-  if (type == "ATT") return EdgeWeightType::att;
-  if (type == "GEO") return EdgeWeightType::geo;
+  if (const auto type = edge_weight_type_named(upper(value))) return *type;
   text::fail(source, line, "EDGE_WEIGHT_TYPE '" + value + "' is not supported (known: EUC_2D, CEIL_2D, ATT, GEO)");
 }
 
@@ -153,8 +149,8 @@ Instance load_tsplib(const std::filesystem::path& path) {
     if (fields.size() != 3)
       text::fail(source, line, "expected 3 fields, got " + std::to_string(fields.size()));
     const int index = parse_node_id(fields[0], dimension, first_line, source, line);
-    const double x = text::require_double(fields[1], source, line, "x coordinate");
-    const double y = text::require_double(fields[2], source, line, "y coordinate");
+    const double x = text::require_coordinate(fields[1], source, line, "x coordinate");
+    const double y = text::require_coordinate(fields[2], source, line, "y coordinate");
     nodes.push_back({index, x, y});
   }
   if (static_cast<int>(nodes.size()) < dimension)

@@ -7,15 +7,19 @@
 #include <cmath>
 #include <numbers>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
+#include "agents/parameter_budget.hpp"
 #include "agents/registry.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
+#include "env/json_file.hpp"
 #include "env/mincut.hpp"
 #include "env/rng.hpp"
 #include "env/rollout/map_sites.hpp"
 #include "learners/reward.hpp"
+#include "learners/run_lock.hpp"
 #include "solvers/allocator.hpp"
 
 namespace mrta {
@@ -37,6 +41,14 @@ void check(const TrainDef& def) {
   require(def.batch >= 2 || (def.batch >= 1 && def.samples_per_instance >= 2),
           "--batch must be at least 2, since R0 is normalised over the batch (got " + std::to_string(def.batch) + ")");
   require(def.samples_per_instance >= 1, "--samples-per-instance must be at least 1");
+  // Sizes are bounded before anything is allocated (docs/input-limits.md).
+  require(def.waypoints >= 1 && std::max(def.waypoints, def.waypoints_max) <= max_train_waypoints,
+          fmt::format("--waypoints must be in 1..{} (got {})", max_train_waypoints, std::max(def.waypoints, def.waypoints_max)));
+  require(def.batch <= max_train_batch, fmt::format("--batch must be at most {} (got {})", max_train_batch, def.batch));
+  require(def.samples_per_instance <= max_train_samples,
+          fmt::format("--samples-per-instance must be at most {} (got {})", max_train_samples, def.samples_per_instance));
+  require(def.validation_size <= max_train_batch,
+          fmt::format("validation_size must be at most {} (got {})", max_train_batch, def.validation_size));
   require(def.reward.baseline == Baseline::batch || def.samples_per_instance >= 2,
           "--baseline instance compares samples of one instance: give --samples-per-instance 2 or more");
   require(def.validate_every >= 1, "validate_every must be at least 1");
@@ -83,6 +95,9 @@ std::unique_ptr<Agent> build_agent(const TrainDef& def) {
     throw Error("train: agent '" + def.agent + "' is built for one number of robots; --robots " +
                 std::to_string(def.problem.robots) + ":" + std::to_string(robots_max(def)) +
                 " needs an agent that takes any K (see `mrta agents`)");
+  const ParameterBudget budget(max_train_parameters, fmt::format("train: the agent options build an agent of more than {} "
+                                                                 "parameters",
+                                                                 max_train_parameters));
   return make_agent(def.agent, {2, def.problem.robots}, def.agent_options, derive_seed(def.seed, 0));
 }
 
@@ -189,14 +204,35 @@ std::vector<std::string> validation_lines_until(const fs::path& path, int step) 
   return lines;
 }
 
-json read_json_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path.string() + ": cannot open");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw Error(path.string() + ": invalid JSON: " + e.what());
-  }
+// checkpoints/latest.json: {"step": N, "agent": "step-N.agent", "state": "step-N.state"}, each
+// file a plain name inside checkpoints/. Anything else is an mrta::Error naming the file.
+struct LatestPointer {
+  int step = 0;
+  fs::path agent, state;
+};
+
+LatestPointer read_latest(const fs::path& dir) {
+  const fs::path latest = dir / "checkpoints" / "latest.json";
+  if (!fs::exists(latest)) throw Error(dir.string() + ": no checkpoint (missing checkpoints/latest.json)");
+  const json j = parse_json_file(latest);
+  auto fail = [&](const std::string& why) { throw Error(latest.string() + ": " + why); };
+  if (!j.is_object()) fail("expected an object {\"step\", \"agent\", \"state\"}");
+  auto file = [&](const char* key) {
+    if (!j.contains(key) || !j[key].is_string()) fail(std::string("no \"") + key + "\" entry");
+    const fs::path name = j[key].get<std::string>();
+    if (name.empty() || name != name.filename() || name == "." || name == "..")
+      fail(std::string("\"") + key + "\" is " + json_excerpt(j[key]) + ", not a file name in checkpoints/");
+    return dir / "checkpoints" / name;
+  };
+  LatestPointer pointer;
+  pointer.agent = file("agent");
+  pointer.state = file("state");
+  if (!j.contains("step") || !j["step"].is_number_integer() || j["step"].get<long long>() < 0 ||
+      j["step"].get<long long>() > std::numeric_limits<int>::max())
+    fail("\"step\" is " + (j.contains("step") ? json_excerpt(j["step"]) : std::string("missing")) +
+         ", expected a step number");
+  pointer.step = j["step"].get<int>();
+  return pointer;
 }
 
 }  // namespace
@@ -298,7 +334,7 @@ std::string train_def_toml(const TrainDef& def) {
 }
 
 TrainDef read_train_def(const fs::path& path) {
-  const json j = read_json_file(path);
+  const json j = parse_json_file(path);
   TrainDef def;
   try {
     def.agent = j.at("agent").get<std::string>();
@@ -350,13 +386,7 @@ TrainDef read_train_def(const fs::path& path) {
   return def;
 }
 
-fs::path latest_agent_checkpoint(const fs::path& dir) {
-  const fs::path latest = dir / "checkpoints" / "latest.json";
-  if (!fs::exists(latest)) throw Error(dir.string() + ": no checkpoint (missing checkpoints/latest.json)");
-  const json j = read_json_file(latest);
-  if (!j.contains("agent") || !j["agent"].is_string()) throw Error(latest.string() + ": no \"agent\" entry");
-  return dir / "checkpoints" / j["agent"].get<std::string>();
-}
+fs::path latest_agent_checkpoint(const fs::path& dir) { return read_latest(dir).agent; }
 
 // ---------------------------------------------------------------- training
 
@@ -538,6 +568,14 @@ void Trainer::write_validation_csv(const fs::path& dir) const {
 }
 
 void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
+  if (resume && !fs::exists(dir / "config.json"))
+    throw Error(dir.string() + ": no training run to resume (missing config.json)");
+  const RunLock lock(dir);  // before anything is read or written: one writer per folder
+  remove_stale_temporaries(dir);
+  remove_stale_temporaries(dir / "checkpoints");
+  // A run killed before its first checkpoint left only its settings: it resumes from step 0,
+  // and a fresh start may take its folder.
+  const bool checkpointed = fs::exists(dir / "checkpoints" / "latest.json");
   if (resume) {
     const TrainDef saved = read_train_def(dir / "config.json");
     TrainDef mine = def_, theirs = saved;
@@ -546,12 +584,11 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
     if (train_def_json(mine) != train_def_json(theirs))
       throw Error((dir / "config.json").string() + ": the run there was configured differently; resume takes its "
                                                    "settings (only --steps and --threads may change)");
-    load_checkpoint(dir);
-  } else {
-    if (fs::exists(dir / "config.json"))
-      throw Error(dir.string() + ": already holds a training run (use --resume, or another --out)");
-    fs::create_directories(dir / "checkpoints");
+    if (checkpointed) load_checkpoint(dir);
+  } else if (checkpointed) {
+    throw Error(dir.string() + ": already holds a training run (use --resume, or another --out)");
   }
+  create_folder(dir / "checkpoints");
   write_file_atomically(dir / "config.json", train_def_json(def_));
   write_file_atomically(dir / "config.toml", train_def_toml(def_));
 
@@ -595,7 +632,7 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
 
 void Trainer::save_checkpoint(const fs::path& dir) {
   const fs::path folder = dir / "checkpoints";
-  fs::create_directories(folder);
+  create_folder(folder);
   const std::string name = fmt::format("step-{:07}", step_);
   agent_->save(folder / (name + ".agent"));
 
@@ -635,21 +672,14 @@ void Trainer::save_checkpoint(const fs::path& dir) {
 }
 
 void Trainer::load_checkpoint(const fs::path& dir) {
-  const fs::path latest = dir / "checkpoints" / "latest.json";
-  const fs::path agent_file = latest_agent_checkpoint(dir);
-  const json pointer = read_json_file(latest);
-  if (!pointer.contains("state") || !pointer["state"].is_string()) throw Error(latest.string() + ": no \"state\" entry");
-  const fs::path state_file = dir / "checkpoints" / pointer["state"].get<std::string>();
+  const LatestPointer pointer = read_latest(dir);
+  const fs::path& agent_file = pointer.agent;
+  const fs::path& state_file = pointer.state;
 
   std::ifstream in(state_file, std::ios::binary);
   if (!in) throw Error(state_file.string() + ": cannot open");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
-  json state;
-  try {
-    state = json::from_cbor(bytes);
-  } catch (const json::exception& e) {
-    throw Error(state_file.string() + ": not a training state (truncated or foreign): " + e.what());
-  }
+  const json state = parse_cbor(bytes, state_file.string() + ": not a training state (truncated or foreign)");
   auto fail = [&](const std::string& why) -> void { throw Error(state_file.string() + ": " + why); };
   if (!state.is_object() || state.value("format", "") != state_format) fail("not an mrta training state");
   if (state.value("version", 0) != state_version) fail("unsupported training state version");
@@ -679,7 +709,7 @@ void Trainer::load_checkpoint(const fs::path& dir) {
   } catch (const json::exception& e) {
     fail(std::string("malformed training state: ") + e.what());
   }
-  if (pointer.value("step", -1) != step) fail("step does not match checkpoints/latest.json");
+  if (pointer.step != step) fail("step does not match checkpoints/latest.json");
   std::vector<MetricsRow> rows = fs::exists(dir / "metrics.csv") ? read_metrics_csv(dir / "metrics.csv")
                                                                  : std::vector<MetricsRow>{};
   // Rows logged after the checkpoint are retraced by the resumed run.

@@ -31,6 +31,13 @@
 
 namespace mrta {
 
+// Bounds on a run's sizes, checked before anything is allocated: a step holds
+// M·S allocations of N waypoints (and each instance's N×N distances).
+inline constexpr int max_train_waypoints = 5000;  // N (the paper trains at 50 and 100)
+inline constexpr int max_train_batch = 4096;      // M, and the validation set's instances per cell
+inline constexpr int max_train_samples = 256;     // S per instance
+inline constexpr int max_train_parameters = 10'000'000;  // the agent's (with gradients and Adam's moments: 320 MB)
+
 struct Evaluation {
   double mean_cost = 0.0;        // mean R0 over the validation set, unit-square units, degenerate = penalty
   double degenerate_rate = 0.0;  // share of degenerate plans
@@ -73,7 +80,10 @@ class Trainer {
   // Trains to def.steps inside `dir`, validating, logging and checkpointing
   // as configured; `progress` may be null. With resume, continues from the
   // newest checkpoint in `dir` (whose config.json must match this TrainDef but
-  // for steps and threads); without, `dir` must not hold a run already.
+  // for steps and threads), or from step 0 when the run there was stopped
+  // before its first checkpoint; without, `dir` must not hold a checkpointed
+  // run already. The folder is locked for the call (learners/run_lock.hpp),
+  // and temporaries left by killed runs are removed first.
   void run(const std::filesystem::path& dir, bool resume, Progress* progress);
 
   int step() const { return step_; }

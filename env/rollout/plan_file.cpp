@@ -17,16 +17,17 @@ RolloutPlan parse_plan(const json& document, const std::string& source, const Sc
   if (!document.contains("routes")) fail("missing \"routes\" (expected the output of `mrta solve --json`)");
   const int n = static_cast<int>(scenario.waypoints.size());
   if (document.contains("waypoints") && (!document["waypoints"].is_number_integer() || document["waypoints"] != n))
-    fail(fmt::format("the plan has {} waypoints but scenario {} has {}", document["waypoints"].dump(), scenario.name, n));
+    fail(fmt::format("the plan has {} waypoints but scenario {} has {}", json_excerpt(document["waypoints"]), scenario.name, n));
   if (document.contains("coordinates")) {
     const json& c = document["coordinates"];
     if (!c.is_array() || c.size() != static_cast<std::size_t>(n))
       fail(fmt::format("\"coordinates\" must list the scenario's {} waypoints", n));
     for (int i = 0; i < n; ++i) {
       const json& p = c[static_cast<std::size_t>(i)];
+      // Written !(d <= tolerance) so that a NaN distance fails too.
       if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
-          std::hypot(p[0].get<double>() - scenario.waypoints[static_cast<std::size_t>(i)].x,
-                     p[1].get<double>() - scenario.waypoints[static_cast<std::size_t>(i)].y) > 1e-6)
+          !(std::hypot(p[0].get<double>() - scenario.waypoints[static_cast<std::size_t>(i)].x,
+                       p[1].get<double>() - scenario.waypoints[static_cast<std::size_t>(i)].y) <= 1e-6))
         fail(fmt::format("coordinates[{}] is not scenario {}'s waypoint {}: a plan of another instance?", i,
                          scenario.name, i));
     }
@@ -64,7 +65,7 @@ RolloutPlan parse_plan(const json& document, const std::string& source, const Sc
       if (seen[static_cast<std::size_t>(plan.depot_index)] >= 0)
         fail(fmt::format("route {} lists the shared depot {}", seen[static_cast<std::size_t>(plan.depot_index)], name));
     } else if (name != "none") {
-      fail(fmt::format("\"depot\" is {}: expected \"none\", \"starts\" or a waypoint index such as \"0\"", d.dump()));
+      fail(fmt::format("\"depot\" is {}: expected \"none\", \"starts\" or a waypoint index such as \"0\"", json_excerpt(d)));
     }
   }
   if (document.contains("open")) {

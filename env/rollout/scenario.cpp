@@ -42,27 +42,33 @@ struct Reader {
     return value[key];
   }
   Reader child(const char* key) const { return {source, need(key), name(key)}; }
+  // Every number of a scenario: finite and within ±max_scenario_number (Box2D computes in float).
   double number(const char* key) const {
     const json& v = need(key);
-    if (!v.is_number()) fail(fmt::format("\"{}\" must be a number, got {}", key, v.dump()));
-    const double x = v.get<double>();
+    if (!v.is_number()) fail(fmt::format("\"{}\" must be a number, got {}", key, json_excerpt(v)));
+    return checked(key, v.get<double>());
+  }
+  double checked(const char* key, double x) const {
     if (!std::isfinite(x)) fail(fmt::format("\"{}\" is not finite", key));
+    if (std::abs(x) > max_scenario_number)
+      fail(fmt::format("\"{}\" is {:g}, outside ±{:g}", key, x, max_scenario_number));
     return x;
+  }
+  // An angle in degrees (any finite size within range), in radians reduced to [-π, π].
+  double angle_or(const char* key, double fallback_deg) const {
+    return std::remainder(has(key) ? number(key) : fallback_deg, 360.0) * degrees;
   }
   double positive(const char* key) const {
     const double x = number(key);
     if (x <= 0.0) fail(fmt::format("\"{}\" must be positive, got {}", key, x));
     return x;
   }
-  double number_or(const char* key, double fallback) const { return has(key) ? number(key) : fallback; }
   double positive_or(const char* key, double fallback) const { return has(key) ? positive(key) : fallback; }
   std::pair<double, double> pair(const char* key) const {
     const json& v = need(key);
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      fail(fmt::format("\"{}\" must be an array of 2 numbers, got {}", key, v.dump()));
-    const double a = v[0].get<double>(), b = v[1].get<double>();
-    if (!std::isfinite(a) || !std::isfinite(b)) fail(fmt::format("\"{}\" is not finite", key));
-    return {a, b};
+      fail(fmt::format("\"{}\" must be an array of 2 numbers, got {}", key, json_excerpt(v)));
+    return {checked(key, v[0].get<double>()), checked(key, v[1].get<double>())};
   }
   const json& array(const char* key) const {
     const json& v = need(key);
@@ -86,13 +92,13 @@ Obstacle parse_obstacle(const Reader& r) {
     o.shape = Obstacle::Shape::rectangle;
     o.width = w;
     o.height = h;
-    o.angle = r.number_or("angle_deg", 0.0) * degrees;
+    o.angle = r.angle_or("angle_deg", 0.0);
   } else if (type == "circle") {
     r.only({"type", "center", "radius"});
     o.shape = Obstacle::Shape::circle;
     o.radius = r.positive("radius");
   } else {
-    r.fail(fmt::format("unknown obstacle type {} (known: rectangle, circle)", type.dump()));
+    r.fail(fmt::format("unknown obstacle type {} (known: rectangle, circle)", json_excerpt(type)));
   }
   return o;
 }
@@ -162,7 +168,7 @@ Scenario parse_scenario(const json& document, const std::string& source) {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Reader r{source, robots[i], fmt::format("robots[{}]", i)};
     r.only({"x", "y", "yaw_deg"});
-    Pose p{r.number("x"), r.number("y"), r.number_or("yaw_deg", 0.0) * degrees};
+    Pose p{r.number("x"), r.number("y"), r.angle_or("yaw_deg", 0.0)};
     check_free(s, r, p.x, p.y);
     // A robot cannot start with its body inside a wall or an obstacle.
     if (const double clear = s.clearance(p.x, p.y); clear < s.robot.radius)
@@ -180,7 +186,7 @@ Scenario parse_scenario(const json& document, const std::string& source) {
     const Reader r{source, waypoints[i], fmt::format("waypoints[{}]", i)};
     r.only({"x", "y", "heading_deg"});
     Waypoint w{r.number("x"), r.number("y"), std::nullopt};
-    if (r.has("heading_deg")) w.heading = r.number("heading_deg") * degrees;
+    if (r.has("heading_deg")) w.heading = r.angle_or("heading_deg", 0.0);
     check_free(s, r, w.x, w.y);
     s.waypoints.push_back(w);
   }

@@ -10,7 +10,8 @@
 //    "waypoints": [{"x": 3, "y": 4, "heading_deg": 0}, {"x": 5, "y": 4}]}
 //
 // Coordinates: x east, y north, origin at the workspace's lower-left corner;
-// angles counter-clockwise from east (degrees in the file, radians in memory).
+// angles counter-clockwise from east (degrees in the file, radians in [-π, π]
+// in memory). Every number is finite and within ±max_scenario_number.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +23,10 @@
 #include "env/instance.hpp"
 
 namespace mrta::rollout {
+
+// The largest magnitude of any number in a scenario file (metres, m/s, degrees):
+// the rollout computes in Box2D's float, whose precision this keeps usable.
+inline constexpr double max_scenario_number = 1e6;
 
 // Differential-drive limits; the defaults are the Husarion ROSbot 2 Pro's (the paper's robots).
 struct RobotModel {

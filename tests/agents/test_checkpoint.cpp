@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 
 #include "agent_testing.hpp"
@@ -187,6 +188,54 @@ TEST_F(AgentCheckpoint, NonFiniteValuesAreErrors) {
   bytes.replace(bytes.size() - 8, 8, reinterpret_cast<const char*>(&nan), 8);  // the last bias entry
   spit(bad, bytes);
   expect_rejected(bad, "parameter mlp.layer1.bias is not finite");
+}
+
+// `bytes` (a checkpoint) with `from` replaced by `to` inside its header, the header length updated.
+std::string with_header_edit(std::string bytes, const std::string& from, const std::string& to) {
+  std::uint64_t length = 0;
+  for (int i = 0; i < 8; ++i) length |= std::uint64_t{static_cast<unsigned char>(bytes[12 + i])} << (8 * i);
+  const auto at = bytes.find(from);
+  EXPECT_LT(at, 20 + length) << from;
+  bytes.replace(at, from.size(), to);
+  length += to.size() - from.size();
+  for (int i = 0; i < 8; ++i) bytes[12 + i] = static_cast<char>((length >> (8 * i)) & 0xFF);
+  return bytes;
+}
+
+// A small file whose header asks for a huge agent fails before building it (it once took 54 s and 3.9 GB).
+TEST_F(AgentCheckpoint, HeaderOptionsCannotAskForMoreThanTheFileHolds) {
+  const auto big = dir_ / "big.ckpt";
+  spit(big, with_header_edit(with_header_edit(slurp(file_), "\"hidden\":\"4\"", "\"hidden\":\"4096\""),
+                             "\"layers\":\"1\"", "\"layers\":\"16\""));
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    load_agent(big);
+    ADD_FAILURE() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(big.string() + ": the header's options build an agent with more parameters than "
+                                                        "the file's"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+
+  const auto moe_file = dir_ / "moe.ckpt";
+  make_agent("moe", {2, 3}, {{"hidden", "4"}, {"experts", "2"}}, 1)->save(moe_file);
+  spit(big, with_header_edit(with_header_edit(slurp(moe_file), "\"hidden\":\"4\"", "\"hidden\":\"4096\""),
+                             "\"experts\":\"2\"", "\"experts\":\"64\""));
+  EXPECT_NE(test::error_of([&] { load_agent(big); }).find(big.string() + ": the header's options build an agent with more"),
+            std::string::npos);
+}
+
+// The header's own shapes must account for the file's values before anything is built.
+TEST_F(AgentCheckpoint, HeaderShapesMustMatchTheFilesLength) {
+  const auto lying = dir_ / "lying.ckpt";
+  spit(lying, with_header_edit(slurp(file_), "\"rows\":2}", "\"rows\":2000000000}"));
+  expect_rejected(lying, "truncated");
+  spit(lying, with_header_edit(slurp(file_), "\"rows\":2}", "\"rows\":-2}"));
+  expect_rejected(lying, "bad checkpoint header: a parameter of -2×4");
+  spit(lying, with_header_edit(slurp(file_), "\"rows\":2}", "\"rows\":9223372036854775807}"));
+  expect_rejected(lying, "bad checkpoint header");
 }
 
 TEST_F(AgentCheckpoint, UnwritablePathIsAnErrorNamingIt) {

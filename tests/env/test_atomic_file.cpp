@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
@@ -39,6 +44,46 @@ TEST(AtomicFile, FailureNamesThePathAndKeepsTheOldFile) {
   std::filesystem::create_directories(dir / "sub");
   EXPECT_THROW(write_file_atomically(dir / "sub", "x"), Error);  // a folder is not replaced
   EXPECT_TRUE(std::filesystem::is_directory(dir / "sub"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+namespace {
+// The pid of a process that has exited (and been reaped).
+long dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  return child;
+}
+}  // namespace
+
+TEST(AtomicFile, StaleTemporariesOfDeadProcessesAreRemovedOthersKept) {
+  const auto dir = test::scratch_dir("atomic-stale");
+  const std::string dead = std::to_string(dead_pid()), mine = std::to_string(::getpid());
+  const std::vector<std::string> stale = {"metrics.csv.tmp." + dead + ".0", "step-0000010.agent.tmp." + dead + ".17",
+                                          "curve.svg.tmp.99999999999.3"};  // no such pid can exist
+  const std::vector<std::string> kept = {"metrics.csv.tmp." + mine + ".2", "metrics.csv", "notes.tmp.1.x",
+                                         "a.tmp." + dead, "b.tmp..1", "c.tmp.-5.1"};
+  for (const auto& name : stale) std::ofstream(dir / name) << "partial";
+  for (const auto& name : kept) std::ofstream(dir / name) << "keep";
+  remove_stale_temporaries(dir);
+  for (const auto& name : stale) EXPECT_FALSE(std::filesystem::exists(dir / name)) << name;
+  for (const auto& name : kept) EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  remove_stale_temporaries(dir / "absent");  // a missing folder has nothing to clean
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicFile, CreateFolderFailsAsAnError) {
+  const auto dir = test::scratch_dir("atomic-folder");
+  std::ofstream(dir / "file") << "x";
+  const std::string message = test::error_of([&] { create_folder(dir / "file" / "sub"); });
+  EXPECT_EQ(message.rfind((dir / "file" / "sub").string() + ": cannot create the folder (", 0), 0u) << message;
+  create_folder(dir / "a" / "b");
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "a" / "b"));
   std::filesystem::remove_all(dir);
 }
 

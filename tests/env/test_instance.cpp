@@ -103,10 +103,10 @@ TEST(InstanceValidate, RejectsNonFiniteWaypointsNamingTheIndex) {
   Instance instance;
   instance.waypoints = Points::Zero(4, 2);
   instance.waypoints(2, 1) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(error_of(instance), "field.json: waypoint 2 has a non-finite coordinate (NaN)");
+  EXPECT_EQ(error_of(instance), "field.json: waypoint 2 y is NaN");
   instance.waypoints(2, 1) = 0.0;
   instance.waypoints(0, 0) = -std::numeric_limits<double>::infinity();
-  EXPECT_EQ(error_of(instance), "field.json: waypoint 0 has a non-finite coordinate (infinite)");
+  EXPECT_EQ(error_of(instance), "field.json: waypoint 0 x is infinite");
 }
 
 TEST(InstanceValidate, RejectsNonFiniteStarts) {
@@ -114,7 +114,7 @@ TEST(InstanceValidate, RejectsNonFiniteStarts) {
   instance.waypoints = Points::Zero(2, 2);
   instance.starts = Points::Zero(2, 2);
   instance.starts(1, 0) = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(error_of(instance), "field.json: start 1 has a non-finite coordinate (infinite)");
+  EXPECT_EQ(error_of(instance), "field.json: start 1 x is infinite");
 }
 
 }  // namespace

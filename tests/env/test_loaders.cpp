@@ -350,6 +350,22 @@ TEST_F(JsonLoader, RejectsOtherShapes) {
   expect_bad(R"({"waypoints": [[1, 2]], "strats": [[0, 0]]})", {"inst.json", "unknown key \"strats\""});
 }
 
+TEST_F(JsonLoader, KeepsTheTsplibEdgeWeightType) {
+  const Instance geo = load_json(file(R"({"waypoints": [[1, 2], [3, 4]], "edge_weight_type": "GEO"})"));
+  EXPECT_EQ(geo.edge_weight, EdgeWeightType::geo);
+  EXPECT_EQ(load_json(file(R"({"waypoints": [[1, 2]]})")).edge_weight, EdgeWeightType::euc_2d);
+  expect_bad(R"({"waypoints": [[1, 2]], "edge_weight_type": "geo"})",
+             {"inst.json", "\"edge_weight_type\" is \"geo\" (known: EUC_2D, CEIL_2D, ATT, GEO)"});
+  expect_bad(R"({"waypoints": [[1, 2]], "edge_weight_type": [1]})", {"\"edge_weight_type\" is an array of 1"});
+}
+
+TEST_F(JsonLoader, QuotesAtMostAShortPrefixOfABadValue) {
+  const std::string long_key(5000, 'k');
+  expect_bad(R"({"waypoints": [[1, 2]], ")" + long_key + R"(": 1})", {"unknown key \"" + std::string(36, 'k') + "..."});
+  expect_bad(R"({"waypoints": [[1, 2], [[[[[1]]]]]]})", {"waypoints[1] is not an array of 2 numbers: an array of 1"});
+  expect_bad(R"({"waypoints": )" + std::string(100, '[') + std::string(100, ']') + "}", {"inst.json", "nested deeper than 64"});
+}
+
 TEST_F(JsonLoader, RejectsAnEmptyFile) {
   expect_bad("", {"inst.json", "the file is empty"});
 }
@@ -367,7 +383,7 @@ TEST_F(JsonSave, RoundTripsEveryDoubleExactly) {
     for (int c = 0; c < 2; ++c) instance.waypoints(i, c) = (rng.uniform() - 0.5) * std::pow(10.0, (i % 41) - 20);
   instance.waypoints.row(0) << 0.1, 1.0 / 3.0;
   instance.waypoints.row(1) << -0.0, 4.9e-324;
-  instance.waypoints.row(2) << 1.7976931348623157e308, -2.2250738585072014e-308;
+  instance.waypoints.row(2) << 1e150, -2.2250738585072014e-308;  // the largest accepted magnitude
   instance.starts.resize(2, 2);
   instance.starts << 0.25, -7.125, 1e-300, 123456789.123456789;
 
@@ -383,6 +399,18 @@ TEST_F(JsonSave, RoundTripsEveryDoubleExactly) {
   EXPECT_EQ(loaded.starts, instance.starts);
 }
 
+TEST_F(JsonSave, AGeoInstanceReadsBackAsGeo) {
+  Instance instance;
+  instance.name = "ulysses";
+  instance.waypoints.resize(2, 2);
+  instance.waypoints << 38.24, 20.42, 39.57, 26.15;
+  for (const EdgeWeightType type : {EdgeWeightType::geo, EdgeWeightType::att, EdgeWeightType::ceil_2d}) {
+    instance.edge_weight = type;
+    save_json(instance, dir / "typed.json");
+    EXPECT_EQ(load_json(dir / "typed.json").edge_weight, type) << to_string(type);
+  }
+}
+
 TEST_F(JsonSave, WritesStartsOnlyWhenPresent) {
   Instance instance;
   instance.name = "plain";
@@ -393,6 +421,7 @@ TEST_F(JsonSave, WritesStartsOnlyWhenPresent) {
   std::ifstream in(path);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.find("starts"), std::string::npos) << text;
+  EXPECT_EQ(text.find("edge_weight_type"), std::string::npos) << text;  // EUC_2D, the default, is not written
   EXPECT_EQ(load_json(path).starts.rows(), 0);
 }
 
@@ -416,7 +445,7 @@ TEST_F(JsonSave, AFailedSaveLeavesTheOldFileUntouched) {
   bad.name = "bad";
   bad.waypoints.resize(1, 2);
   bad.waypoints << std::nan(""), 1;
-  expect_error([&] { save_json(bad, path); }, {"keep.json", "non-finite"});
+  expect_error([&] { save_json(bad, path); }, {"keep.json", "waypoint 0 x is NaN"});
   std::ifstream in(path);
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), old_content);
 }
@@ -464,7 +493,30 @@ TEST_F(CsvLoader, RejectsWrongFieldCountsWithTheLine) {
   expect_bad("x,y\n1,2\n\n3\n", {"points.csv line 4", "expected 2 fields (x,y), got 1"});
   expect_bad("1,2\n3,4,5\n", {"points.csv line 2", "expected 2 fields (x,y), got 3"});
   expect_bad("1,2,\n", {"points.csv line 1", "got 3"});
-  expect_bad("x,y,z\n1,2\n", {"points.csv line 1", "header has 3 fields, expected 2"});
+  expect_bad("x,y,z\n1,2\n", {"points.csv line 1", "header 'x,y,z' is not x,y"});
+}
+
+TEST_F(CsvLoader, MapsTheHeadersColumnsByName) {
+  const Instance swapped = load_csv(file("y,x\n1,2\n3,4\n"));
+  ASSERT_EQ(swapped.size(), 2);
+  EXPECT_EQ(swapped.waypoints(0, 0), 2.0);
+  EXPECT_EQ(swapped.waypoints(0, 1), 1.0);
+  EXPECT_EQ(swapped.waypoints(1, 0), 4.0);
+  const Instance upper = load_csv(file(" X , Y \n5,6\n"));
+  EXPECT_EQ(upper.waypoints(0, 0), 5.0);
+  EXPECT_EQ(upper.waypoints(0, 1), 6.0);
+  // Starts files share the reader.
+  const Points starts = load_starts(file("y,x\n7,8\n", "s.csv"));
+  EXPECT_EQ(starts(0, 0), 8.0);
+}
+
+TEST_F(CsvLoader, RefusesAnyOtherHeaderQuotingIt) {
+  expect_bad("x,yy\n1,2\n", {"points.csv line 1: header 'x,yy' is not x,y (the columns are x and y, in either order)"});
+  expect_bad("lat,lon\n1,2\n", {"points.csv line 1", "header 'lat,lon'"});
+  expect_bad("x,x\n1,2\n", {"header 'x,x'"});
+  expect_bad(std::string(500, 'a') + ",b\n1,2\n", {"header '" + std::string(37, 'a') + "...' is not x,y"});
+  // Data rows after a "y,x" header name the columns in that order.
+  expect_bad("y,x\n1,2,3\n", {"points.csv line 2", "expected 2 fields (y,x), got 3"});
 }
 
 TEST_F(CsvLoader, RejectsNonNumericValuesWithTheLine) {

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -7,6 +10,7 @@
 
 #include "env/error.hpp"
 #include "agents/checkpoint.hpp"
+#include "learners/run_lock.hpp"
 #include "learners/trainer.hpp"
 #include "test_support.hpp"
 
@@ -421,6 +425,115 @@ TEST(Trainer, ConfigsFromBeforeTheNewSettingsReadAsThePapersRun) {
   const TrainDef read = read_train_def(dir / "config.json");
   EXPECT_EQ(train_def_json(read), train_def_json(small_def()));
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+// Killed before its first checkpoint, a run leaves its settings and no checkpoint:
+// --resume starts it from step 0 (retracing a straight run), and a fresh start may take the folder.
+TEST(Trainer, ARunKilledBeforeItsFirstCheckpointResumesFromStepZero) {
+  const auto dir = test::scratch_dir("trainer-precheckpoint");
+  Trainer straight(small_def());
+  straight.run(dir / "straight", false, nullptr);
+
+  // What a kill -9 during step 1 leaves: the config files, a temporary of the dead process, no checkpoints/latest.json.
+  std::filesystem::create_directories(dir / "killed" / "checkpoints");
+  std::ofstream(dir / "killed" / "config.json") << train_def_json(small_def());
+  std::ofstream(dir / "killed" / "metrics.csv.tmp.99999999999.0") << "step,mean";
+  Trainer resumed(small_def());
+  resumed.run(dir / "killed", true, nullptr);
+  EXPECT_EQ(resumed.step(), 20);
+  EXPECT_EQ(weights(straight.agent()), weights(resumed.agent()));
+  expect_same_metrics(read_metrics_csv(dir / "killed" / "metrics.csv"), straight.metrics());
+  EXPECT_FALSE(std::filesystem::exists(dir / "killed" / "metrics.csv.tmp.99999999999.0"));
+
+  std::filesystem::create_directories(dir / "fresh" / "checkpoints");
+  std::ofstream(dir / "fresh" / "config.json") << train_def_json(small_def());
+  Trainer fresh(small_def());
+  fresh.run(dir / "fresh", false, nullptr);
+  EXPECT_EQ(weights(straight.agent()), weights(fresh.agent()));
+  // Once checkpointed, the folder is a run: a fresh start is refused, as before.
+  EXPECT_NE(test::error_of([&] { Trainer(small_def()).run(dir / "fresh", false, nullptr); }).find("already holds a training run"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, ASecondTrainerIntoTheSameFolderIsRefusedAndWritesNothing) {
+  const auto dir = test::scratch_dir("trainer-locked");
+  TrainDef def = small_def();
+  def.steps = 2;
+  const RunLock holder(dir / "run");  // another `mrta train` holding the folder
+  EXPECT_EQ(test::error_of([&] { Trainer(def).run(dir / "run", false, nullptr); }),
+            (dir / "run").string() + ": in use by another training run (pid " + std::to_string(::getpid()) + ")");
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "config.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "checkpoints"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, AMalformedLatestJsonIsAnErrorNamingIt) {
+  const auto dir = test::scratch_dir("trainer-latest");
+  TrainDef def = small_def();
+  def.steps = 10;
+  Trainer(def).run(dir, false, nullptr);
+  const auto latest = dir / "checkpoints" / "latest.json";
+  TrainDef more = def;
+  more.steps = 12;
+  auto resume_error = [&](const std::string& content) {
+    std::ofstream(latest) << content;
+    return test::error_of([&] { Trainer(more).run(dir, true, nullptr); });
+  };
+  EXPECT_EQ(resume_error(R"({"step": "10", "agent": "step-0000010.agent", "state": "step-0000010.state"})"),
+            latest.string() + ": \"step\" is \"10\", expected a step number");
+  EXPECT_EQ(resume_error(R"({"step": -1, "agent": "step-0000010.agent", "state": "step-0000010.state"})"),
+            latest.string() + ": \"step\" is -1, expected a step number");
+  EXPECT_EQ(resume_error(R"({"step": 10, "agent": "../../config.json", "state": "step-0000010.state"})"),
+            latest.string() + ": \"agent\" is \"../../config.json\", not a file name in checkpoints/");
+  EXPECT_EQ(resume_error(R"({"step": 10, "agent": 5, "state": "step-0000010.state"})"), latest.string() + ": no \"agent\" entry");
+  EXPECT_EQ(resume_error("[1, 2]"), latest.string() + ": expected an object {\"step\", \"agent\", \"state\"}");
+  EXPECT_NE(resume_error(std::string(200, '[')).find("nested deeper than 64"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, AMutatedStateFileIsAnErrorNotACrash) {
+  const auto dir = test::scratch_dir("trainer-state");
+  TrainDef def = small_def();
+  def.steps = 10;
+  Trainer(def).run(dir, false, nullptr);
+  const auto state = dir / "checkpoints" / "step-0000010.state";
+  TrainDef more = def;
+  more.steps = 12;
+  {
+    std::ofstream out(state, std::ios::binary);
+    out << std::string(500'000, '\x81') << '\x01';  // CBOR arrays nested half a million deep
+  }
+  EXPECT_NE(test::error_of([&] { Trainer(more).run(dir, true, nullptr); }).find("nested deeper than 64"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, SizesAreBoundedBeforeAnythingIsAllocated) {
+  TrainDef def = small_def();
+  def.waypoints = 2147483647;
+  EXPECT_EQ(test::error_of([&] { Trainer{def}; }), "train: --waypoints must be in 1..5000 (got 2147483647)");
+  def = small_def();
+  def.waypoints_max = 1'000'000;
+  EXPECT_EQ(test::error_of([&] { Trainer{def}; }), "train: --waypoints must be in 1..5000 (got 1000000)");
+  def = small_def();
+  def.batch = 2147483647;
+  EXPECT_EQ(test::error_of([&] { Trainer{def}; }), "train: --batch must be at most 4096 (got 2147483647)");
+  def = small_def();
+  def.samples_per_instance = 100000;
+  EXPECT_NE(test::error_of([&] { Trainer{def}; }).find("--samples-per-instance must be at most 256"), std::string::npos);
+  def = small_def();
+  def.validation_size = 1 << 30;
+  EXPECT_NE(test::error_of([&] { Trainer{def}; }).find("validation_size must be at most 4096"), std::string::npos);
+  // A config.json's agent options are bounded too: this mlp would hold 268M parameters.
+  def = small_def();
+  def.agent_options = {{"hidden", "4096"}, {"layers", "16"}};
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(test::error_of([&] { Trainer{def}; }), "train: the agent options build an agent of more than 10000000 parameters");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 }
 
 }  // namespace mrta

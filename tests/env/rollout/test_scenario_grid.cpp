@@ -97,6 +97,34 @@ TEST(Scenario, MalformedAndNanFilesAreErrorsNamingTheFile) {
   EXPECT_NE(error_of([&] { load_scenario(huge); }).find(huge.string()), std::string::npos);
 }
 
+// A yaw of 1e41 degrees once reached Box2D as an infinite float angle (an assertion abort):
+// angles are now bounded like every number, and reduced to [-π, π].
+TEST(Scenario, AnglesAreReducedAndNumbersBoundedForBox2D) {
+  const Scenario s = scenario_of(R"({"workspace": {"width": 10, "height": 6},
+    "obstacles": [{"type": "rectangle", "center": [5, 3], "size": [1, 1], "angle_deg": 720}],
+    "robots": [{"x": 1, "y": 1, "yaw_deg": 99990}, {"x": 1, "y": 4, "yaw_deg": -270}],
+    "waypoints": [{"x": 9, "y": 5, "heading_deg": 450}]})");
+  EXPECT_NEAR(s.starts[0].yaw, -M_PI / 2, 1e-9);  // 99990° = 277 turns + 270°
+  EXPECT_NEAR(s.starts[1].yaw, M_PI / 2, 1e-12);
+  EXPECT_NEAR(*s.waypoints[0].heading, M_PI / 2, 1e-12);
+  EXPECT_NEAR(s.obstacles[0].angle, 0.0, 1e-12);
+
+  auto error = [](const std::string& text) {
+    return error_of([&] { parse_scenario(nlohmann::json::parse(text), "big.json"); });
+  };
+  EXPECT_EQ(error(R"({"workspace": {"width": 1e7, "height": 6}, "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 2, "y": 2}]})"),
+            "big.json: workspace: \"width\" is 1e+07, outside ±1e+06");
+  EXPECT_EQ(error(R"({"workspace": {"width": 10, "height": 6}, "robots": [{"x": 1, "y": 1, "yaw_deg": 1e41}], "waypoints": [{"x": 2, "y": 2}]})"),
+            "big.json: robots[0]: \"yaw_deg\" is 1e+41, outside ±1e+06");
+  EXPECT_EQ(error(R"({"workspace": {"width": 10, "height": 6}, "robot": {"max_linear_speed": 1e39}, "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 2, "y": 2}]})"),
+            "big.json: robot: \"max_linear_speed\" is 1e+39, outside ±1e+06");
+  EXPECT_EQ(error(R"({"workspace": {"width": 10, "height": 6}, "obstacles": [{"type": "circle", "center": [2, 1e200], "radius": 1}], "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 2, "y": 2}]})"),
+            "big.json: obstacles[0]: \"center\" is 1e+200, outside ±1e+06");
+  // A value in a message is quoted briefly, never dumped whole.
+  EXPECT_EQ(error(R"({"workspace": {"width": [[[[1]]]], "height": 6}, "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 2, "y": 2}]})"),
+            "big.json: workspace: \"width\" must be a number, got an array of 1");
+}
+
 TEST(Grid, InflatesObstaclesAndWallsByTheFootprint) {
   const Scenario s = scenario_of(walled_room);
   const OccupancyGrid grid(s, {0.1, 0.02});
