@@ -55,7 +55,7 @@ Instance load_json(const std::filesystem::path& path) {
   Instance instance;
   if (document.contains("name") && !document["name"].is_string())
     text::fail(source, 0, "\"name\" must be a string");
-  instance.name = document.value("name", "");
+  instance.name = text::require_name(document.value("name", ""), source, 0, "\"name\"");
   if (instance.name.empty()) instance.name = path.stem().string();
   if (!document.contains("waypoints")) text::fail(source, 0, "missing \"waypoints\"");
   instance.waypoints = points_from_json(document["waypoints"], "waypoints", source);

@@ -117,6 +117,13 @@ double require_double(std::string_view field, const std::string& source, int lin
   fail(source, line, quoted + " is not a number");
 }
 
+const std::string& require_name(const std::string& name, const std::string& source, int line, const std::string& what) {
+  if (name.size() > max_name_length)
+    fail(source, line, what + " is " + std::to_string(name.size()) + " bytes long, more than " +
+                           std::to_string(max_name_length));
+  return name;
+}
+
 double require_coordinate(std::string_view field, const std::string& source, int line, const std::string& what) {
   const double value = require_double(field, source, line, what);
   check_coordinate(value, source, line, what);

@@ -40,6 +40,11 @@ NumberStatus parse_integer(std::string_view field, long long& value);
 // (or "is not finite", "is out of range").
 double require_double(std::string_view field, const std::string& source, int line, const std::string& what);
 
+// A name read from a file (an instance's or a scenario's): at most max_name_length
+// bytes, since messages and plans repeat it. Longer: "<source> line <line>: <what> is ...".
+inline constexpr std::size_t max_name_length = 200;
+const std::string& require_name(const std::string& name, const std::string& source, int line, const std::string& what);
+
 // require_double, then check_coordinate (env/coordinates.hpp): finite and within ±1e150.
 double require_coordinate(std::string_view field, const std::string& source, int line, const std::string& what);
 

@@ -111,7 +111,7 @@ Instance load_tsplib(const std::filesystem::path& path) {
     if (entry.key == "EOF") {
       text::fail(source, at, "EOF before NODE_COORD_SECTION");
     } else if (entry.key == "NAME") {
-      instance.name = entry.value;
+      instance.name = text::require_name(entry.value, source, at, "NAME");
     } else if (entry.key == "TYPE") {
       if (upper(entry.value) != "TSP") text::fail(source, at, "TYPE '" + entry.value + "' is not supported (only TSP)");
     } else if (entry.key == "DIMENSION") {

@@ -570,12 +570,14 @@ void Trainer::write_validation_csv(const fs::path& dir) const {
 void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
   if (resume && !fs::exists(dir / "config.json"))
     throw Error(dir.string() + ": no training run to resume (missing config.json)");
+  const auto checkpointed = [&] { return fs::exists(dir / "checkpoints" / "latest.json"); };
+  auto refuse_a_run = [&] { throw Error(dir.string() + ": already holds a training run (use --resume, or another --out)"); };
+  if (!resume && checkpointed()) refuse_a_run();  // before the lock file is written into it
   const RunLock lock(dir);  // before anything is read or written: one writer per folder
   remove_stale_temporaries(dir);
   remove_stale_temporaries(dir / "checkpoints");
   // A run killed before its first checkpoint left only its settings: it resumes from step 0,
   // and a fresh start may take its folder.
-  const bool checkpointed = fs::exists(dir / "checkpoints" / "latest.json");
   if (resume) {
     const TrainDef saved = read_train_def(dir / "config.json");
     TrainDef mine = def_, theirs = saved;
@@ -584,9 +586,9 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
     if (train_def_json(mine) != train_def_json(theirs))
       throw Error((dir / "config.json").string() + ": the run there was configured differently; resume takes its "
                                                    "settings (only --steps and --threads may change)");
-    if (checkpointed) load_checkpoint(dir);
-  } else if (checkpointed) {
-    throw Error(dir.string() + ": already holds a training run (use --resume, or another --out)");
+    if (checkpointed()) load_checkpoint(dir);
+  } else if (checkpointed()) {
+    refuse_a_run();  // checkpointed since the check above
   }
   create_folder(dir / "checkpoints");
   write_file_atomically(dir / "config.json", train_def_json(def_));

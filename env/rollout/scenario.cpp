@@ -8,6 +8,7 @@
 
 #include "env/error.hpp"
 #include "env/json_file.hpp"
+#include "env/text_parse.hpp"
 
 namespace mrta::rollout {
 
@@ -136,7 +137,7 @@ Scenario parse_scenario(const json& document, const std::string& source) {
   Scenario s;
   if (top.has("name")) {
     if (!document["name"].is_string()) top.fail("\"name\" must be a string");
-    s.name = document["name"].get<std::string>();
+    s.name = text::require_name(document["name"].get<std::string>(), source, 0, "\"name\"");
   } else {
     s.name = std::filesystem::path(source).stem().string();
   }

@@ -110,8 +110,33 @@ TEST_F(InputLimits, RunFoldersAreLockedAndTheirFilesChecked) {
         R"({"step": "2", "agent": "step-0000002.agent", "state": "step-0000002.state"})");
   expect_exit_2("train --resume --steps 4 --quiet --out '" + (dir / "run").string() + "'",
                 "latest.json: \"step\" is \"2\", expected a step number");
+  write(dir / "run" / "checkpoints" / "latest.json",
+        R"({"step": 2, "agent": "step-0000002.agent", "state": "step-0000002.state"})");
+  std::ifstream in(dir / "run" / "config.json");
+  nlohmann::json config = nlohmann::json::parse(in);
+  config["waypoints"] = 2147483647;  // a hand-edited config's size is bounded like the flag's
+  write(dir / "run" / "config.json", config.dump());
+  expect_exit_2("train --resume --steps 4 --quiet --out '" + (dir / "run").string() + "'",
+                "--waypoints must be in 1..5000 (got 2147483647)");
   write(dir / "run" / "config.json", "{\"agent\": \"mlp\", \"waypoints\": \"ten\"}");
   expect_exit_2("train --resume --steps 4 --quiet --out '" + (dir / "run").string() + "'", "config.json");
+  // A fresh start never writes into a checkpointed run, not even its lock file.
+  fs::remove(dir / "run" / ".lock");
+  expect_exit_2(run + " --steps 2", "already holds a training run");
+  EXPECT_FALSE(fs::exists(dir / "run" / ".lock"));
+}
+
+TEST_F(InputLimits, PlansForTheFleetAreCheckedIndexByIndex) {
+  const std::string scenario = file("room.json", R"({"workspace": {"width": 6, "height": 3},
+    "robots": [{"x": 1, "y": 1}, {"x": 1, "y": 2}], "waypoints": [{"x": 3, "y": 1.5}, {"x": 5, "y": 1.5}]})");
+  const std::string out = " --out '" + (dir / "nav2").string() + "'";
+  expect_exit_2("export nav2 --scenario " + scenario + " --plan " + file("twice.json", R"({"routes": [[0, 1], [1]]})") + out,
+                "twice.json: waypoint 1 is on route 0 and again on route 1");
+  expect_exit_2("export nav2 --scenario " + scenario + " --plan " + file("far.json", R"({"routes": [[0], [1e30]]})") + out,
+                "far.json: routes[1][0] is not a whole number");
+  expect_exit_2("export nav2 --scenario " + scenario + " --plan " + file("big.json", R"({"routes": [[0], [4000000000]]})") + out,
+                "big.json: routes[1][0] = 4000000000 is outside the waypoints 0..1");
+  EXPECT_FALSE(fs::exists(dir / "nav2"));
 }
 
 // A yaw of 1e41 degrees once aborted the rollout in a Box2D assertion.

@@ -71,6 +71,12 @@ TEST_F(TsplibLoader, ReadsHeaderAndCoordinates) {
   EXPECT_EQ(instance.edge_weight, EdgeWeightType::euc_2d);
 }
 
+TEST_F(TsplibLoader, ANameLongerThan200BytesIsAnErrorWithItsLine) {
+  std::string text = tsp(three_nodes);
+  text.replace(0, std::string("NAME : tiny").size(), "NAME : " + std::string(300, 'x'));
+  expect_bad(text, {"kroA100.tsp line 1: NAME is 300 bytes long, more than 200"});
+}
+
 TEST_F(TsplibLoader, AcceptsAnySpacingAroundTheColonAndNoEof) {
   const Instance instance = load_tsplib(
       file("NAME:a\nTYPE: TSP\nDIMENSION :2\n  EDGE_WEIGHT_TYPE  :  CEIL_2D  \nNODE_COORD_SECTION\n1 1 2\n\t2\t3   4"));
@@ -357,6 +363,12 @@ TEST_F(JsonLoader, KeepsTheTsplibEdgeWeightType) {
   expect_bad(R"({"waypoints": [[1, 2]], "edge_weight_type": "geo"})",
              {"inst.json", "\"edge_weight_type\" is \"geo\" (known: EUC_2D, CEIL_2D, ATT, GEO)"});
   expect_bad(R"({"waypoints": [[1, 2]], "edge_weight_type": [1]})", {"\"edge_weight_type\" is an array of 1"});
+}
+
+TEST_F(JsonLoader, NamesAreAtMost200Bytes) {
+  EXPECT_EQ(load_json(file(R"({"name": ")" + std::string(200, 'n') + R"(", "waypoints": [[1, 2]]})")).name.size(), 200u);
+  expect_bad(R"({"name": ")" + std::string(201, 'n') + R"(", "waypoints": [[1, 2]]})",
+             {"inst.json: \"name\" is 201 bytes long, more than 200"});
 }
 
 TEST_F(JsonLoader, QuotesAtMostAShortPrefixOfABadValue) {

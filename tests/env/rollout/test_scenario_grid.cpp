@@ -120,6 +120,8 @@ TEST(Scenario, AnglesAreReducedAndNumbersBoundedForBox2D) {
             "big.json: robot: \"max_linear_speed\" is 1e+39, outside ±1e+06");
   EXPECT_EQ(error(R"({"workspace": {"width": 10, "height": 6}, "obstacles": [{"type": "circle", "center": [2, 1e200], "radius": 1}], "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 2, "y": 2}]})"),
             "big.json: obstacles[0]: \"center\" is 1e+200, outside ±1e+06");
+  EXPECT_EQ(error(R"({"name": ")" + std::string(500, 's') + R"(", "workspace": {"width": 10, "height": 6}, "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 2, "y": 2}]})"),
+            "big.json: \"name\" is 500 bytes long, more than 200");
   // A value in a message is quoted briefly, never dumped whole.
   EXPECT_EQ(error(R"({"workspace": {"width": [[[[1]]]], "height": 6}, "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 2, "y": 2}]})"),
             "big.json: workspace: \"width\" must be a number, got an array of 1");
