@@ -13,6 +13,7 @@
 #include "cli/route_picture.hpp"
 #include "cli/solve_request.hpp"
 #include "env/atomic_file.hpp"
+#include "env/json_file.hpp"
 
 namespace mrta::cli {
 
@@ -111,7 +112,7 @@ void add_solve(CLI::App& app) {
       write_file_atomically(*plot, route_picture(outcome.instance, outcome.def.problem, s.plan, title, map));
     }
     if (*json)
-      std::cout << plan_json(outcome, *args).dump() << "\n";
+      std::cout << dump_json(plan_json(outcome, *args)) << "\n";
     else
       print_summary(outcome, *args);
   });
