@@ -15,11 +15,19 @@ class BoundedSax : public nlohmann::detail::json_sax_dom_parser<json> {
   bool start_array(std::size_t size) { return enter() && json_sax_dom_parser::start_array(size); }
   bool end_object() { return leave() && json_sax_dom_parser::end_object(); }
   bool end_array() { return leave() && json_sax_dom_parser::end_array(); }
+  bool string(std::string& value) { return bounded(value) && json_sax_dom_parser::string(value); }
+  bool key(std::string& value) { return bounded(value) && json_sax_dom_parser::key(value); }
 
  private:
   bool enter() {
     if (++depth_ > max_json_depth)
       text::fail(source_, 0, "JSON nested deeper than " + std::to_string(max_json_depth) + " levels");
+    return true;
+  }
+  bool bounded(const std::string& value) const {
+    if (value.size() > max_json_string)
+      text::fail(source_, 0, "a string of " + std::to_string(value.size()) + " bytes, more than " +
+                                 std::to_string(max_json_string));
     return true;
   }
   bool leave() {

@@ -1,10 +1,11 @@
 // The one bounded JSON reader of mrta: every JSON (and CBOR) input, from files
 // or from a checkpoint's header, is parsed here. Nesting deeper than
-// max_json_depth is refused while parsing, so nothing later (a dump, a
-// destructor) can recurse out of stack; messages quote values through
+// max_json_depth, and a string or key longer than max_json_string, are refused
+// while parsing, so nothing later (a dump, a destructor) can recurse out of
+// stack and no message repeats a huge value; messages quote values through
 // json_excerpt, never whole. Every problem is an mrta::Error naming the source:
 // a missing or unreadable file, "invalid JSON: ..." with nlohmann's line and
-// column, or "nested deeper than 64 levels".
+// column, "nested deeper than 64 levels" or "a string of N bytes".
 #pragma once
 
 #include <cstdint>
@@ -17,6 +18,7 @@
 namespace mrta {
 
 inline constexpr int max_json_depth = 64;
+inline constexpr std::size_t max_json_string = 4096;  // bytes: a path, a name, a note
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& source);
 nlohmann::json parse_json_file(const std::filesystem::path& path);

@@ -1,11 +1,21 @@
 #include "env/parallel.hpp"
 
 #include <algorithm>
+#include <string>
 #include <utility>
+
+#include "env/error.hpp"
 
 namespace mrta {
 
+namespace {
+// More threads than this is a mistyped --threads, not a machine (docs/input-limits.md).
+constexpr int max_threads = 1024;
+}  // namespace
+
 WorkerPool::WorkerPool(int threads) {
+  if (threads > max_threads)
+    throw Error("--threads " + std::to_string(threads) + ": at most " + std::to_string(max_threads) + " threads");
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int total = threads > 0 ? threads : hardware;
   threads_.reserve(total - 1);

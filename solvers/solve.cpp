@@ -28,7 +28,14 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
   return solve(instance, def, allocator, plan_distances(instance, def.problem, def.metric));
 }
 
+namespace {
+// Candidates are held at once (S labellings of N): a mistyped --samples is an error, not bad_alloc.
+constexpr int max_samples = 100'000;
+}  // namespace
+
 Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator, const DistanceMatrix& dist) {
+  if (def.samples > max_samples)
+    throw Error("--samples " + std::to_string(def.samples) + ": at most " + std::to_string(max_samples));
   validate(instance, instance.name);
   validate(def.problem, instance.size(), static_cast<int>(instance.starts.rows()), instance.name);
   const int nodes =

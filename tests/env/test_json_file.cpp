@@ -27,6 +27,15 @@ TEST(JsonFile, NestingUpToTheLimitParsesAndDeeperIsRefused) {
             "obj.json: JSON nested deeper than 64 levels");
 }
 
+TEST(JsonFile, StringsAndKeysAreBounded) {
+  const std::string longest(max_json_string, 's');
+  EXPECT_EQ(parse_json_text("[\"" + longest + "\"]", "ok.json")[0], longest);
+  EXPECT_EQ(error_of([&] { parse_json_text("[\"" + longest + "s\"]", "long.json"); }),
+            "long.json: a string of 4097 bytes, more than 4096");
+  EXPECT_EQ(error_of([&] { parse_json_text("{\"" + std::string(100'000, 'k') + "\": 1}", "key.json"); }),
+            "key.json: a string of 100000 bytes, more than 4096");
+}
+
 TEST(JsonFile, CborIsBoundedToo) {
   std::vector<std::uint8_t> deep(100'000, 0x81);  // arrays of one element, nested
   deep.push_back(0x01);

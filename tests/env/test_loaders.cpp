@@ -372,7 +372,7 @@ TEST_F(JsonLoader, NamesAreAtMost200Bytes) {
 }
 
 TEST_F(JsonLoader, QuotesAtMostAShortPrefixOfABadValue) {
-  const std::string long_key(5000, 'k');
+  const std::string long_key(1000, 'k');
   expect_bad(R"({"waypoints": [[1, 2]], ")" + long_key + R"(": 1})", {"unknown key \"" + std::string(36, 'k') + "..."});
   expect_bad(R"({"waypoints": [[1, 2], [[[[[1]]]]]]})", {"waypoints[1] is not an array of 2 numbers: an array of 1"});
   expect_bad(R"({"waypoints": )" + std::string(100, '[') + std::string(100, ']') + "}", {"inst.json", "nested deeper than 64"});

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "env/parallel.hpp"
+#include "test_support.hpp"
 
 namespace mrta {
 
@@ -38,6 +39,15 @@ TEST(WorkerPool, RethrowsTheFirstFailureAndStaysUsable) {
   EXPECT_EQ(count, 1);
   pool.run(0, [&](int, int) { ++count; });
   EXPECT_EQ(count, 1);
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+TEST(WorkerPool, AbsurdThreadCountsAreAnErrorNotBadAlloc) {
+  EXPECT_EQ(test::error_of([] { WorkerPool pool(2147483647); }), "--threads 2147483647: at most 1024 threads");
+  EXPECT_EQ(WorkerPool(3).workers(), 3);
 }
 
 }  // namespace mrta
