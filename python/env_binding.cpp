@@ -10,11 +10,13 @@
 //   time_steps(actions, repeats, seeds) -> seconds of each of `repeats` C++ steps (step i
 //     followed by reset(seeds[i]) when seeds are given), timed in C++ with no Python in the
 //     loop: the baseline of python/bench/bench_vector_env.py.
-// step plans with the GIL released (and resets in the same release). Every
-// array returned is a fresh copy; the environment keeps no reference to it.
+// step plans with the GIL released (and resets in the same release); a call
+// while another thread is inside the same env raises mrta.Error. Every array
+// returned is a fresh copy; the environment keeps no reference to it.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <chrono>
 #include <optional>
 
@@ -74,11 +76,27 @@ EnvDef env_def(const EnvArgs& a) {
   return def;
 }
 
+// One call into an env at a time: its calls release the GIL, so without this a
+// second Python thread could enter the same env mid-step.
+class OneCaller {
+ public:
+  explicit OneCaller(std::atomic<bool>& busy) : busy_(busy) {
+    if (busy_.exchange(true)) throw Error("environment: in use by another thread (one env serves one thread at a time)");
+  }
+  ~OneCaller() { busy_ = false; }
+  OneCaller(const OneCaller&) = delete;
+  OneCaller& operator=(const OneCaller&) = delete;
+
+ private:
+  std::atomic<bool>& busy_;
+};
+
 class EnvCore {
  public:
   explicit EnvCore(const EnvArgs& args) : env_(env_def(args)) {}
 
   py::tuple reset(std::uint64_t seed) {
+    const OneCaller one(busy_);
     {
       py::gil_scoped_release release;
       env_.reset(seed);
@@ -87,6 +105,7 @@ class EnvCore {
   }
 
   py::dict step(py::handle actions, py::handle probabilities, bool routes, std::optional<std::uint64_t> next_seed) {
+    const OneCaller one(busy_);
     if (!has_reset_) throw Error("environment: step() called before reset()");
     const int m = env_.batch(), n = env_.waypoints(), k = env_.robots();
     const int ignored = env_.problem().depot == DepotKind::shared ? env_.problem().depot_index : -1;
@@ -130,6 +149,7 @@ class EnvCore {
   }
 
   std::vector<double> time_steps(py::handle actions, int repeats, std::optional<std::vector<std::uint64_t>> seeds) {
+    const OneCaller one(busy_);
     if (!has_reset_) throw Error("environment: step() called before reset()");
     if (seeds && static_cast<int>(seeds->size()) != repeats)
       throw py::value_error("seeds must hold one seed per repeat (" + std::to_string(repeats) + "), got " +
@@ -161,6 +181,7 @@ class EnvCore {
 
   TaskAllocationEnv env_;
   bool has_reset_ = false;
+  std::atomic<bool> busy_ = false;
 };
 
 std::vector<std::string> names(std::span<const std::string_view> views) { return {views.begin(), views.end()}; }

@@ -9,7 +9,7 @@ import enum
 
 import numpy as np
 
-try:  # pragma: no cover - gymnasium is not installable on the Debian machines
+try:  # gymnasium is not installable on the Debian machines: the stand-ins below are what runs there
     from gymnasium.spaces import Box, MultiDiscrete
     from gymnasium.vector import AutoresetMode
 except ImportError:

@@ -86,8 +86,12 @@ class VectorEnv:
         low = np.array([_FEATURE_BOUNDS[f][0] for f in self.feature_names], dtype=np.float32)
         high = np.array([_FEATURE_BOUNDS[f][1] for f in self.feature_names], dtype=np.float32)
         n, k = self._core.waypoints, self._core.robots
-        self.single_observation_space = Box(low, high, (n, len(low)), np.float32)
-        self.observation_space = Box(low, high, (self.num_envs, n, len(low)), np.float32)
+
+        def box(shape):  # bounds as full arrays, as gymnasium's Box wants them with a shape
+            return Box(np.broadcast_to(low, shape).copy(), np.broadcast_to(high, shape).copy(), shape, np.float32)
+
+        self.single_observation_space = box((n, len(low)))
+        self.observation_space = box((self.num_envs, n, len(low)))
         self.single_action_space = MultiDiscrete(np.full(n, k))
         self.action_space = MultiDiscrete(np.full((self.num_envs, n), k))
         self._seed = None if seed is None else int(seed) & _MASK

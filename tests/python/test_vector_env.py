@@ -166,3 +166,25 @@ def test_autoreset_disabled_keeps_the_instances_until_reset():
     assert not np.array_equal(fresh, obs)
     with pytest.raises(ValueError, match="autoreset_mode"):
         mrta.VectorEnv(num_envs=M, waypoints=N, robots=K, autoreset_mode=mrta.AutoresetMode.NEXT_STEP)
+
+
+def test_two_threads_on_one_env_get_an_error_not_a_crash():
+    env = mrta.VectorEnv(num_envs=4, waypoints=200, robots=2, threads=1, seed=0)
+    env.reset()
+    actions = random_actions(0, 4, 200, 2)
+    errors = []
+
+    def hammer(count):
+        for _ in range(count):
+            try:
+                env.step(actions)
+            except mrta.Error as error:
+                errors.append(str(error))
+
+    worker = threading.Thread(target=hammer, args=(20,))
+    worker.start()
+    while worker.is_alive():
+        hammer(1)
+    worker.join()
+    assert errors and all("in use by another thread" in e for e in errors)
+    env.step(actions)  # the env still works
