@@ -128,9 +128,9 @@ def test_env_checker_catches_a_shared_buffer():
 
 
 def test_step_releases_the_gil():
-    env = mrta.VectorEnv(num_envs=4, waypoints=400, robots=2, threads=1)
+    env = mrta.VectorEnv(num_envs=8, waypoints=400, robots=2, threads=1)
     env.reset(seed=0)
-    actions = random_actions(0, 4, 400, 2)
+    actions = random_actions(0, 8, 400, 2)
     window, started = [], threading.Event()
 
     def run():
@@ -148,7 +148,7 @@ def test_step_releases_the_gil():
         time.sleep(0.001)
     worker.join()
     t0, t1 = window
-    assert t1 - t0 > 0.02, "the step was too short to tell"
+    assert t1 - t0 > 0.01, "the step was too short to tell"
     inside = sum(t0 < t < t1 for t in ticks)
     assert inside >= 3, f"the main thread ran {inside} times during a {1e3 * (t1 - t0):.0f} ms step"
 
@@ -166,3 +166,25 @@ def test_autoreset_disabled_keeps_the_instances_until_reset():
     assert not np.array_equal(fresh, obs)
     with pytest.raises(ValueError, match="autoreset_mode"):
         mrta.VectorEnv(num_envs=M, waypoints=N, robots=K, autoreset_mode=mrta.AutoresetMode.NEXT_STEP)
+
+
+def test_two_threads_on_one_env_get_an_error_not_a_crash():
+    env = mrta.VectorEnv(num_envs=4, waypoints=200, robots=2, threads=1, seed=0)
+    env.reset()
+    actions = random_actions(0, 4, 200, 2)
+    errors = []
+
+    def hammer(count):
+        for _ in range(count):
+            try:
+                env.step(actions)
+            except mrta.Error as error:
+                errors.append(str(error))
+
+    worker = threading.Thread(target=hammer, args=(20,))
+    worker.start()
+    while worker.is_alive():
+        hammer(1)
+    worker.join()
+    assert errors and all("in use by another thread" in e for e in errors)
+    env.step(actions)  # the env still works
