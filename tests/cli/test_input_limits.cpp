@@ -52,6 +52,18 @@ TEST_F(InputLimits, HugeOrTinyCoordinatesInEveryInstanceFormat) {
   expect_exit_2("solve --robots 2 --instance " + file("h.csv", "x,yy\n1,2\n3,4\n"), "h.csv line 1: header 'x,yy' is not x,y");
 }
 
+// However long a quoted field or a file name, the message stays one line of at most 1000 bytes.
+TEST_F(InputLimits, EveryMessageIsOneShortLine) {
+  const std::string long_type(100'000, 'E');
+  expect_exit_2("solve --robots 2 --instance " +
+                    file("t.tsp", "NAME: t\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: " + long_type + "\n"),
+                "t.tsp line 4: EDGE_WEIGHT_TYPE 'EEEE");
+  const auto r = run_cli("solve --robots 2 --instance " +
+                         file("u.tsp", "NAME: t\nTYPE: TSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: " + long_type + "\n"));
+  EXPECT_LE(r.err.size(), std::string("mrta: error: \n").size() + 1000) << r.err.size();
+  expect_exit_2("solve --robots 2 --instance '" + (dir / "line\nbreak.csv").string() + "'", "line break.csv: cannot open");
+}
+
 TEST_F(InputLimits, StartsFilesAreCheckedBeforeAnyPlanner) {
   expect_exit_2("solve --random 30 --seed 1 --robots 3 --starts " + file("s.csv", "0,0\n1,1e308\n2,2\n"),
                 "s.csv line 2: y 1e+308 is out of range");

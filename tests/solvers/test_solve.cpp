@@ -1,7 +1,11 @@
 // solve(): what the allocator is shown (SolveDef::frame) and given distances.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "env/error.hpp"
+#include "env/rng.hpp"
 #include "solvers/allocator.hpp"
 #include "solvers/solve.hpp"
 
@@ -55,6 +59,41 @@ TEST(Solve, GivenDistancesOfTheWrongSizeAreAnErrorNamingTheInstance) {
   EXPECT_THROW(solve(four_points(), def, recorder, three), Error);
   const Solution s = solve(four_points(), def, recorder, DistanceMatrix::from_entries(4, std::vector<double>(16, 0.0), "zeros"));
   EXPECT_EQ(s.plan.cost, 0.0);
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+// At the edge of the accepted range (|x| = 1e150, docs/input-limits.md) every
+// planner and allocator still returns a plan that visits each waypoint once,
+// at a finite cost: beyond it coordinates are refused, so no planner ever sees
+// the overflowed distances that once made `exact` repeat waypoints and `search`
+// index out of bounds.
+TEST(Solve, EveryPlannerAndAllocatorWorksAtTheEdgeOfTheRange) {
+  Pcg64 rng(5);
+  Instance instance;
+  instance.name = "edge";
+  instance.waypoints.resize(12, 2);
+  for (int i = 0; i < 12; ++i)
+    for (int c = 0; c < 2; ++c) instance.waypoints(i, c) = (2 * rng.uniform() - 1) * 1e150;
+  instance.starts.resize(3, 2);
+  instance.starts << 1e150, 1e150, -1e150, 0, 0, -1e150;
+  for (const char* allocator : {"kmeans", "random", "spectral", "mincut", "search", "exact-mtsp"})
+    for (const char* planner : {"two-opt", "exact", "ils", "nearest"}) {
+      SolveDef def;
+      def.allocator = allocator;
+      def.planner = planner;
+      def.problem.robots = 3;
+      def.problem.depot = DepotKind::starts;
+      const Solution s = solve(instance, def);
+      std::vector<int> seen(12, 0);
+      for (const auto& route : s.plan.routes)
+        for (const int w : route) ++seen[static_cast<std::size_t>(w)];
+      EXPECT_EQ(seen, std::vector<int>(12, 1)) << allocator << " + " << planner;
+      EXPECT_TRUE(std::isfinite(s.plan.cost)) << allocator << " + " << planner;
+      EXPECT_GT(s.plan.cost, 1e150) << allocator << " + " << planner;
+    }
 }
 
 }  // namespace mrta
