@@ -1,6 +1,14 @@
 // `mrta train`, `mrta agents` and `mrta solve --agent` end to end.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -212,6 +220,85 @@ TEST(TrainCommand, AnAgentFolderAllocatesWithItsBestWeightsAndSaysSo) {
                             (dir / "checkpoints" / "step-0000005.agent").string() + "'");
   EXPECT_EQ(step.exit_code, 0) << step.err;
   std::filesystem::remove_all(dir.parent_path());
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+namespace {
+// Starts `mrta train ...` (the built binary, output discarded) in a child process; returns its pid.
+pid_t start_training(const std::vector<std::string>& args) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    std::vector<char*> argv = {const_cast<char*>(MRTA_CLI_PATH), const_cast<char*>("train")};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(MRTA_CLI_PATH, argv.data());
+    ::_exit(127);
+  }
+  return child;
+}
+
+// metrics.csv without its wall-clock column (steps_per_second), line by line.
+std::vector<std::string> metrics_without_clock(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> columns;
+  std::stringstream names(header);
+  for (std::string name; std::getline(names, name, ',');) columns.push_back(name);
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string row, field;
+    for (std::size_t c = 0; std::getline(fields, field, ','); ++c)
+      if (columns[c] != "steps_per_second") row += field + ",";
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+// A real kill -9 while the first steps run: a second `mrta train` into the folder is refused while
+// the first lives; after the kill, --resume starts from step 0 and retraces a straight run exactly.
+TEST(TrainCommand, KilledBeforeItsFirstCheckpointTheRunResumesFromStepZero) {
+  const auto dir = test::scratch_dir("train-killed");
+  const std::string out = (dir / "run").string();
+  const std::vector<std::string> args = {"--agent", "mlp", "--agent-option", "hidden=16", "--waypoints", "15",
+                                         "--batch", "8", "--validation-size", "8", "--validate-every", "5",
+                                         "--checkpoint-every", "100000", "--steps", "100000", "--quiet",
+                                         "--threads", "1", "--out", out};
+  const pid_t child = start_training(args);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!std::filesystem::exists(dir / "run" / "config.json") && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(std::filesystem::exists(dir / "run" / "config.json"));
+  const auto second = run_cli(small_run + "--steps 5 --out '" + out + "'");
+  EXPECT_EQ(second.exit_code, 2);
+  EXPECT_NE(second.err.find(out + ": in use by another training run (pid " + std::to_string(child) + ")"), std::string::npos)
+      << second.err;
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "checkpoints" / "latest.json"));
+  std::ofstream(dir / "run" / ("metrics.csv.tmp." + std::to_string(child) + ".7")) << "half a file";  // as a kill mid-write leaves
+
+  const auto resumed = run_cli("train --resume --steps 12 --quiet --out '" + out + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / ("metrics.csv.tmp." + std::to_string(child) + ".7")));
+  std::string straight = "train";  // the same run, 12 steps without a kill
+  for (std::size_t i = 0; i < args.size(); ++i)
+    straight += " '" + (i > 0 && args[i - 1] == "--steps" ? std::string("12")
+                        : args[i] == out                  ? (dir / "straight").string()
+                                                          : args[i]) +
+                "'";
+  ASSERT_EQ(run_cli(straight).exit_code, 0);
+  EXPECT_EQ(metrics_without_clock(dir / "run" / "metrics.csv"), metrics_without_clock(dir / "straight" / "metrics.csv"));
+  EXPECT_EQ(metrics_without_clock(dir / "run" / "metrics.csv").size(), 12u);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace mrta
