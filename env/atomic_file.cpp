@@ -17,7 +17,10 @@ namespace mrta {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  if (!std::filesystem::is_directory(dir)) throw Error(path.string() + ": folder " + dir.string() + " does not exist");
+  std::error_code ignored;
+  if (!std::filesystem::is_directory(dir, ignored))
+    throw Error(path.string() + (std::filesystem::exists(dir, ignored) ? ": " + dir.string() + " is not a folder"
+                                                                       : ": folder " + dir.string() + " does not exist"));
   if (std::filesystem::is_directory(path)) throw Error(path.string() + ": is a folder, not a file");
   // pid + a per-process counter: concurrent writers, in one process or many, never share a temporary.
   static std::atomic<unsigned> counter{0};

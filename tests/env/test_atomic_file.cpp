@@ -77,6 +77,16 @@ TEST(AtomicFile, StaleTemporariesOfDeadProcessesAreRemovedOthersKept) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(AtomicFile, AFileWhereTheFolderShouldBeIsNamed) {
+  const auto dir = test::scratch_dir("atomic-not-folder");
+  std::ofstream(dir / "file") << "x";
+  EXPECT_EQ(test::error_of([&] { write_file_atomically(dir / "file" / "out.txt", "y"); }),
+            (dir / "file" / "out.txt").string() + ": " + (dir / "file").string() + " is not a folder");
+  EXPECT_EQ(test::error_of([&] { write_file_atomically(dir / "none" / "out.txt", "y"); }),
+            (dir / "none" / "out.txt").string() + ": folder " + (dir / "none").string() + " does not exist");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(AtomicFile, CreateFolderFailsAsAnError) {
   const auto dir = test::scratch_dir("atomic-folder");
   std::ofstream(dir / "file") << "x";
