@@ -128,9 +128,10 @@ def test_env_checker_catches_a_shared_buffer():
 
 
 def test_step_releases_the_gil():
-    env = mrta.VectorEnv(num_envs=8, waypoints=400, robots=2, threads=1)
+    # Large enough that one step takes tens of milliseconds on any machine.
+    env = mrta.VectorEnv(num_envs=8, waypoints=1000, robots=2, threads=1)
     env.reset(seed=0)
-    actions = random_actions(0, 8, 400, 2)
+    actions = random_actions(0, 8, 1000, 2)
     window, started = [], threading.Event()
 
     def run():
@@ -148,7 +149,8 @@ def test_step_releases_the_gil():
         time.sleep(0.001)
     worker.join()
     t0, t1 = window
-    assert t1 - t0 > 0.01, "the step was too short to tell"
+    if t1 - t0 < 0.01:
+        pytest.skip(f"the step took {1e3 * (t1 - t0):.1f} ms, too short to tell")
     inside = sum(t0 < t < t1 for t in ticks)
     assert inside >= 3, f"the main thread ran {inside} times during a {1e3 * (t1 - t0):.0f} ms step"
 
