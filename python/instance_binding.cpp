@@ -5,30 +5,19 @@
 //     (numpy.random.default_rng(seed).random((n, 2))), or Gaussian blobs (env/generators.hpp)
 //   Instance.save(path): the JSON format, which `mrta solve --instance` reads
 // Its arrays (waypoints, starts) are float64 copies.
+#include <string>
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include "env/generators.hpp"
+#include "env/instance.hpp"
 #include "env/loaders.hpp"
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
 
 namespace mrta::python {
-
-namespace {
-
-const char* edge_weight_name(EdgeWeightType type) {
-  switch (type) {
-    case EdgeWeightType::euc_2d: return "EUC_2D";
-    case EdgeWeightType::ceil_2d: return "CEIL_2D";
-    case EdgeWeightType::att: return "ATT";
-    case EdgeWeightType::geo: return "GEO";
-  }
-  return "EUC_2D";
-}
-
-}  // namespace
 
 void bind_instance(py::module_& m) {
   py::class_<Instance>(m, "Instance", "N waypoints (and optional K docks) in the instance's own units")
@@ -43,7 +32,7 @@ void bind_instance(py::module_& m) {
       .def_property_readonly("name", [](const Instance& i) { return i.name; })
       .def_property_readonly("waypoints", [](const Instance& i) { return points_array(i.waypoints); })
       .def_property_readonly("starts", [](const Instance& i) { return points_array(i.starts); })
-      .def_property_readonly("edge_weight", [](const Instance& i) { return edge_weight_name(i.edge_weight); })
+      .def_property_readonly("edge_weight", [](const Instance& i) { return std::string(to_string(i.edge_weight)); })
       .def("__len__", &Instance::size)
       .def("__repr__",
            [](const Instance& i) {
