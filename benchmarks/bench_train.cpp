@@ -119,6 +119,7 @@ void BM_GreedySolveShipped(benchmark::State& state, const std::string& model) {
   if (model == "minmax-depot") {
     def.problem.objective = mrta::Objective::max;
     def.problem.depot = mrta::DepotKind::shared;
+    def.problem.depot_index = 0;
   }
   for (auto _ : state) benchmark::DoNotOptimize(mrta::solve(instance, def, allocator).plan.cost);
 }
