@@ -25,6 +25,18 @@ if(MRTA_PYTHON AND NOT MRTA_PYTHON_AVAILABLE)
   message(FATAL_ERROR "MRTA_PYTHON is ON but pybind11, the Python 3 headers or NumPy were not found")
 endif()
 
+# Data-parallel training and bench suites over MPI (docs/scale-out.md). Off by
+# default under the sanitizers: OpenMPI's own allocations read as leaks there.
+find_package(MPI COMPONENTS CXX QUIET)
+set(mrta_mpi_default ${MPI_CXX_FOUND})
+if(MRTA_SANITIZE)
+  set(mrta_mpi_default OFF)
+endif()
+option(MRTA_MPI "Spread mrta train and mrta bench over MPI ranks (needs an MPI, e.g. libopenmpi-dev)" ${mrta_mpi_default})
+if(MRTA_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "MRTA_MPI is ON but no MPI was found (install libopenmpi-dev)")
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 find_package(box2d REQUIRED)
@@ -53,7 +65,10 @@ endif()
 
 # One library with every module; each folder owns its sources (see docs/architecture.md).
 # Globs keep "add a file" a one-step change; CONFIGURE_DEPENDS re-globs on every build.
-set(MRTA_MODULES env env/rollout plots solvers agents learners)
+set(MRTA_MODULES env env/rollout distributed plots solvers agents learners)
+if(MRTA_MPI)
+  list(APPEND MRTA_MODULES distributed/mpi)
+endif()
 set(MRTA_SOURCES)
 foreach(module IN LISTS MRTA_MODULES)
   file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${module}/*.cpp)
@@ -68,6 +83,10 @@ target_compile_definitions(mrta_core PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=1048576
 target_compile_definitions(mrta_core PRIVATE MRTA_DEFAULT_MODELS="${PROJECT_SOURCE_DIR}/models")
 target_link_libraries(mrta_core PUBLIC Eigen3::Eigen NLopt::nlopt box2d::box2d
                       nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+if(MRTA_MPI)
+  target_link_libraries(mrta_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(mrta_core PUBLIC MRTA_MPI)
+endif()
 
 # The subcommands live in a library of their own so tests can call them without
 # a process; `mrta bench`'s suites (benchmarks/suite/) are part of it.

@@ -85,7 +85,7 @@ std::string provenance(const BenchArgs& args) {
 
 }  // namespace
 
-void add_bench(CLI::App& app) {
+void add_bench(CLI::App& app, distributed::Communicator& job) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Run a benchmark suite and write its table (Markdown, CSV)");
   cmd->add_option("suite", args->suite, "paper, generalisation, minmax, classic or dan")->required();

@@ -15,6 +15,8 @@
 #include "agents/options.hpp"
 #include "cli/commands.hpp"
 #include "cli/config_file.hpp"
+#include "distributed/job.hpp"
+#include "env/atomic_file.hpp"
 #include "env/error.hpp"
 #include "env/json_file.hpp"
 #include "learners/trainer.hpp"
@@ -77,6 +79,26 @@ TrainDef def_from_flags(const TrainArgs& args) {
   return def;
 }
 
+// exchange.json of a run spread over ranks: what one training step cost and
+// exchanged, per step of this invocation, as rank 0 saw it (docs/scale-out.md).
+void write_exchange_record(const std::filesystem::path& out, const distributed::Communicator& job, const Trainer& trainer) {
+  const StepTraffic& traffic = trainer.step_traffic();
+  const double steps = std::max(1, traffic.steps);
+  const nlohmann::json record = {
+      {"ranks", job.size()},
+      {"threads_per_rank", trainer.def().threads},
+      {"gradient_chunk", trainer.def().gradient_chunk},
+      {"parameters", trainer.agent().parameter_count()},
+      {"steps", traffic.steps},
+      {"seconds_per_step", traffic.seconds / steps},
+      {"exchanges_per_step", static_cast<double>(traffic.exchange.exchanges) / steps},
+      {"bytes_sent_per_step", static_cast<double>(traffic.exchange.bytes_sent) / steps},
+      {"bytes_received_per_step", static_cast<double>(traffic.exchange.bytes_received) / steps},
+      {"exchange_seconds_per_step", traffic.exchange.seconds / steps},
+  };
+  write_file_atomically(out / "exchange.json", record.dump(2) + "\n");
+}
+
 // The config.json keys each flag sets: a resumed run may not be given another value for any of them.
 struct FlagKeys {
   const char* flag;
@@ -115,6 +137,7 @@ const std::vector<FlagKeys>& recorded_flags() {
       {"--site-spacing", {"site_spacing"}},
       {"--grid-resolution", {"grid_resolution"}},
       {"--from-starts", {"from_starts"}},
+      {"--gradient-chunk", {"gradient_chunk"}},
   };
   return table;
 }
@@ -147,7 +170,7 @@ void check_resume_flags(const CLI::App& cmd, const TrainArgs& args, const TrainD
 
 }  // namespace
 
-void add_train(CLI::App& app) {
+void add_train(CLI::App& app, distributed::Communicator& job) {
   auto args = std::make_shared<TrainArgs>();
   TrainDef& d = args->def;
   auto* cmd = app.add_subcommand("train", "Train an allocation agent with REINFORCE on seeded instances, or on one map");
@@ -196,7 +219,13 @@ void add_train(CLI::App& app) {
   cmd->add_option("--validation-size", d.validation_size, "Instances per validation cell (distribution × K × N)")
       ->capture_default_str();
   cmd->add_option("--checkpoint-every", d.checkpoint_every, "Steps between checkpoints")->capture_default_str();
-  cmd->add_option("--threads", d.threads, "Planning threads, 0 = all cores (results do not depend on it)")
+  cmd->add_option("--threads", d.threads,
+                  "Threads (per rank under MPI), 0 = all cores, or this node's share of them per rank (results do not "
+                  "depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--gradient-chunk", d.gradient_chunk,
+                  "Instances per gradient chunk: the unit of work of the agent and of MPI ranks (at most one rank per "
+                  "chunk); the same weights on any number of ranks")
       ->capture_default_str();
   auto* scenario = cmd->add_option("--scenario", d.scenario,
                                    "Train on one map: waypoints drawn from this rollout scenario's free space");
@@ -217,7 +246,7 @@ void add_train(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "Continue the run in --out from its newest checkpoint");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
 
-  cmd->callback([args, cmd] {
+  cmd->callback([args, cmd, &job] {
     apply_config_file(*cmd, args->config);
     if (args->out.empty()) throw Error("train: --out DIR is required (the run folder)");
     TrainDef def;
@@ -231,25 +260,34 @@ void add_train(CLI::App& app) {
     } else {
       def = def_from_flags(*args);
     }
+    if (def.threads == 0) def.threads = distributed::threads_per_rank();
+    // Rank 0 speaks for the job.
+    const bool quiet = args->quiet || job.rank() != 0;
     // A map's grid distances take seconds to minutes before the first step: say how far they are.
     std::optional<Progress> distances;
     int sites = 0;
-    Trainer trainer(def, [&](int done, int total) {
-      if (!distances) distances.emplace("map distances", sites = total, stderr, args->quiet);
-      distances->update(done, "");
-    });
+    Trainer trainer(
+        def,
+        [&](int done, int total) {
+          if (!distances) distances.emplace("map distances", sites = total, stderr, quiet);
+          distances->update(done, "");
+        },
+        job);
     if (distances) distances->finish(fmt::format("for {} sites", sites));
-    if (const SitePool* sites = trainer.sites(); sites && !args->quiet)
+    if (const SitePool* sites = trainer.sites(); sites && !quiet)
       std::cerr << fmt::format("map {}: {} sites, {} distances\n", sites->name, sites->size(), def.distance);
-    Progress progress("train " + def.agent, def.steps, stderr, args->quiet);
+    Progress progress("train " + def.agent, def.steps, stderr, quiet);
     trainer.run(args->out, args->resume, &progress);
     const auto& last = trainer.metrics().back();
     progress.finish(fmt::format("validation {:.4f} vs kmeans {:.4f} (unit square)",
                                 last.validation_cost.value_or(0.0), trainer.kmeans().mean_cost));
     auto random = make_allocator("random");
+    const double random_cost = trainer.evaluate_allocator(*random).mean_cost;  // collective
+    if (job.rank() != 0) return;
+    if (job.size() > 1) write_exchange_record(args->out, job, trainer);
     std::cout << fmt::format("{}: step {}, validation cost {:.4f}, kmeans {:.4f}, random {:.4f}, checkpoint {}\n",
                              args->out, trainer.step(), last.validation_cost.value_or(0.0), trainer.kmeans().mean_cost,
-                             trainer.evaluate_allocator(*random).mean_cost, latest_agent_checkpoint(args->out).string());
+                             random_cost, latest_agent_checkpoint(args->out).string());
   });
 }
 

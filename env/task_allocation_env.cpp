@@ -156,7 +156,7 @@ const Observation& TaskAllocationEnv::reset(std::uint64_t seed, const ResetOptio
   return observation_;
 }
 
-const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch* probabilities) {
+const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch* probabilities, InstanceRange instances) {
   if (!has_reset_) throw Error("environment: step() called before reset()");
   const int m_count = def_.batch, n = waypoints_, k = problem_.robots;
   const int rows = static_cast<int>(allocation.rows());
@@ -165,6 +165,12 @@ const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch*
                 std::to_string(allocation.cols()) + "), expected (M·S, N) = (a multiple of " + std::to_string(m_count) +
                 ", " + std::to_string(n) + ")");
   const int samples = rows / m_count;
+  if (instances.count < 0) instances = {0, m_count};
+  if (instances.first < 0 || instances.first + instances.count > m_count)
+    throw Error("environment: instances [" + std::to_string(instances.first) + ", " +
+                std::to_string(instances.first + instances.count) + ") are not within the batch's " +
+                std::to_string(m_count));
+  const int first_row = instances.first * samples, planned_rows = instances.count * samples;
   if (probabilities) {
     if (probabilities->m != m_count || probabilities->n != n || probabilities->c != k)
       throw Error("environment: probabilities have shape (" + std::to_string(probabilities->m) + ", " +
@@ -173,7 +179,7 @@ const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch*
                   std::to_string(k) + ")");
     if (!probabilities->data.allFinite()) throw Error("environment: probabilities contain NaN or infinity");
   }
-  for (int r = 0; r < rows; ++r)
+  for (int r = first_row; r < first_row + planned_rows; ++r)
     validate_labels(std::span<const int>(allocation.row(r).data(), n), problem_, n,
                     samples == 1 ? "allocation of instance " + std::to_string(r)
                                  : "allocation of instance " + std::to_string(r / samples) + ", sample " +
@@ -185,8 +191,8 @@ const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch*
   assignment_scratch_.resize(rows);
 
   const std::uint64_t step_seed = derive_seed(observation_.info.seed, steps_++);
-  pool_->run(rows, [&](int r, int worker) {
-    const int m = r / samples;
+  pool_->run(planned_rows, [&](int row, int worker) {
+    const int r = first_row + row, m = r / samples;
     const std::span<const int> labels(allocation.row(r).data(), n);
     routers_[worker].route(distances_[m], labels, problem_, derive_seed(step_seed, r), result_.plans[r]);
 

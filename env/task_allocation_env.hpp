@@ -73,6 +73,12 @@ struct ResetOptions {
   int waypoints = 0;  // N of this reset's instances
 };
 
+// The instances a step plans: [first, first + count), count < 0 for all of them.
+// A job spread over ranks plans each rank's share (learners/trainer.hpp).
+struct InstanceRange {
+  int first = 0, count = -1;
+};
+
 struct StepResult {
   std::vector<Plan> plans;           // per row: routes, route_lengths, cost (= R0), degenerate
   std::vector<MinCutTerms> mincut;   // per row: Rc = Rcc + Rco on its instance's probabilities (or its one-hot labels)
@@ -103,7 +109,9 @@ class TaskAllocationEnv {
   // Rc on each row's one-hot allocation. Row r's tours are seeded with
   // derive_seed(step seed, r). Throws mrta::Error on wrong shapes, labels
   // outside [0, K), non-finite probabilities, or a step before reset.
-  const StepResult& step(const Labels& allocation, const Batch* probabilities = nullptr);
+  // With `instances`, only their rows are checked and planned (with the same
+  // seeds as in a whole step); the result's other rows are left unspecified.
+  const StepResult& step(const Labels& allocation, const Batch* probabilities = nullptr, InstanceRange instances = {});
 
   const EnvDef& def() const { return def_; }
   int batch() const { return def_.batch; }

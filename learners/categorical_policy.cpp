@@ -58,6 +58,11 @@ double CategoricalPolicy::mean_entropy() const {
   return probabilities_.data.rows() ? total / static_cast<double>(probabilities_.data.rows()) : 0.0;
 }
 
+double CategoricalPolicy::entropy_sum(int m) const {
+  const auto p = probabilities_.instance(m).array();
+  return -(p * p.max(1e-300).log()).sum();
+}
+
 void CategoricalPolicy::log_prob_gradient(const Labels& labels, const std::vector<double>& weight,
                                           Batch& dlogits) const {
   const Batch& p = probabilities_;

@@ -29,6 +29,8 @@ class CategoricalPolicy {
   std::vector<double> log_prob(const Labels& labels) const;
   // Mean over the batch's waypoints of -Σ_k p log p (nats).
   double mean_entropy() const;
+  // Σ over instance m's waypoints of -Σ_k p log p (nats).
+  double entropy_sum(int m) const;
 
   // dlogits = d/dlogits of Σ_r weight_r · log p(S_r | X_m) for labels (M·S)×N:
   // row (m, n) is Σ_s weight_ms · (onehot(labels(m·S + s, n)) - p(m, n)). Written into `dlogits`.

@@ -36,7 +36,14 @@ Baseline parse_baseline(std::string_view name) {
 std::string_view to_string(Baseline baseline) { return baseline == Baseline::batch ? "batch" : "instance"; }
 
 Rewards combine_rewards(const StepResult& step, const RewardDef& def, int samples) {
-  const std::size_t rows = step.plans.size();
+  std::vector<RowOutcome> rows(step.plans.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    rows[i] = {step.plans[i].cost, step.plans[i].degenerate, step.rc(static_cast<int>(i))};
+  return combine_rewards(rows, def, samples);
+}
+
+Rewards combine_rewards(const std::vector<RowOutcome>& outcomes, const RewardDef& def, int samples) {
+  const std::size_t rows = outcomes.size();
   if (samples < 1 || rows % static_cast<std::size_t>(samples) != 0)
     throw Error("rewards: " + std::to_string(rows) + " rows are not whole groups of " + std::to_string(samples) +
                 " samples");
@@ -44,7 +51,7 @@ Rewards combine_rewards(const StepResult& step, const RewardDef& def, int sample
     throw Error("the instance baseline compares samples of one instance: it needs at least 2 per instance");
   Rewards r;
   r.r0.resize(rows);
-  for (std::size_t i = 0; i < rows; ++i) r.r0[i] = step.plans[i].degenerate ? def.penalty : step.plans[i].cost;
+  for (std::size_t i = 0; i < rows; ++i) r.r0[i] = outcomes[i].degenerate ? def.penalty : outcomes[i].cost;
 
   r.z.resize(rows);
   // One group: the whole batch; or each instance's S samples.
@@ -58,7 +65,7 @@ Rewards combine_rewards(const StepResult& step, const RewardDef& def, int sample
   }
   r.total.resize(rows);
   for (std::size_t i = 0; i < rows; ++i)
-    r.total[i] = (def.lambda - 1.0) * r.z[i] - (def.mincut_as_loss ? 0.0 : def.lambda * step.rc(static_cast<int>(i)));
+    r.total[i] = (def.lambda - 1.0) * r.z[i] - (def.mincut_as_loss ? 0.0 : def.lambda * outcomes[i].rc);
   return r;
 }
 

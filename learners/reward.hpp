@@ -37,8 +37,17 @@ struct Rewards {
   std::vector<double> total;  // R, the policy-gradient weight (held constant)
 };
 
-// step: M·S rows, row m·S + s the s-th sample of instance m. The instance
+// What the reward reads of one planned row.
+struct RowOutcome {
+  double cost = 0.0;  // R0 (unit-square units)
+  bool degenerate = false;
+  double rc = 0.0;    // Rc = Rcc + Rco
+};
+
+// rows: M·S, row m·S + s the s-th sample of instance m. The instance
 // baseline needs S >= 2 (mrta::Error otherwise).
+Rewards combine_rewards(const std::vector<RowOutcome>& rows, const RewardDef& def, int samples = 1);
+// The same for every row of an environment step.
 Rewards combine_rewards(const StepResult& step, const RewardDef& def, int samples = 1);
 
 }  // namespace mrta

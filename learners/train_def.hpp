@@ -55,6 +55,12 @@ struct TrainDef {
   std::uint64_t validation_seed = 20240101;  // a uniform cell: default_rng(seed).random((V, N, 2))
   int checkpoint_every = 100;            // steps between checkpoints (and one at the end)
   int threads = 0;                       // planning threads; 0 = all cores (results do not depend on it)
+  // Instances per gradient chunk: each chunk is one forward and backward of the
+  // agent, and the chunks' gradients are summed in a fixed order, so a run
+  // spread over R ranks (up to one per chunk) trains the same bits as one
+  // process (learners/chunked_pass.hpp). 0: the whole batch as one chunk (runs
+  // configured before chunks).
+  int gradient_chunk = 8;
   // Training on one map (env/rollout/map_sites.hpp): instances are drawn from
   // the sites of this scenario file, seen in the workspace frame. Empty: uniform
   // instances in the unit square, the paper's setting.

@@ -12,6 +12,7 @@
 
 #include "agents/parameter_budget.hpp"
 #include "agents/registry.hpp"
+#include "distributed/same_job.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 #include "env/json_file.hpp"
@@ -52,6 +53,8 @@ void check(const TrainDef& def) {
   require(def.reward.baseline == Baseline::batch || def.samples_per_instance >= 2,
           "--baseline instance compares samples of one instance: give --samples-per-instance 2 or more");
   require(def.validate_every >= 1, "validate_every must be at least 1");
+  require(def.gradient_chunk >= 0 && def.gradient_chunk <= max_train_batch,
+          fmt::format("--gradient-chunk must be in 0..{} instances (got {})", max_train_batch, def.gradient_chunk));
   require(def.checkpoint_every >= 1, "checkpoint_every must be at least 1");
   require(def.validation_size >= 1, "validation_size must be at least 1");
   require(def.adam.lr > 0 && std::isfinite(def.adam.lr), "--lr must be a positive number");
@@ -167,15 +170,25 @@ EnvDef env_def(const TrainDef& def, int batch, std::shared_ptr<const SitePool> s
 
 // A degenerate plan counts at the penalty, as in training: with free depots a
 // robot left idle makes min-sum cheaper, so raw costs would reward degeneracy.
-Evaluation evaluate(const StepResult& result, double penalty) {
+// outcomes: (cost, degenerate 0/1) per instance, every rank's, in instance order.
+Evaluation evaluate(const std::vector<double>& outcomes, double penalty) {
   Evaluation e;
-  for (std::size_t m = 0; m < result.plans.size(); ++m) {
-    e.mean_cost += result.plans[m].degenerate ? penalty : result.plans[m].cost;
-    e.degenerate_rate += result.plans[m].degenerate ? 1.0 : 0.0;
+  const std::size_t instances = outcomes.size() / 2;
+  for (std::size_t m = 0; m < instances; ++m) {
+    const bool degenerate = outcomes[2 * m + 1] != 0.0;
+    e.mean_cost += degenerate ? penalty : outcomes[2 * m];
+    e.degenerate_rate += degenerate ? 1.0 : 0.0;
   }
-  e.mean_cost /= static_cast<double>(result.plans.size());
-  e.degenerate_rate /= static_cast<double>(result.plans.size());
+  e.mean_cost /= static_cast<double>(instances);
+  e.degenerate_rate /= static_cast<double>(instances);
   return e;
+}
+
+// What the ranks of a job must agree on: the build and every setting but the threads.
+std::string job_description(const TrainDef& def) {
+  TrainDef shared = def;
+  shared.threads = 0;
+  return "build " + distributed::build_fingerprint() + "\n" + train_def_json(shared);
 }
 
 constexpr const char* validation_header = "step,distribution,robots,waypoints,cost,degenerate_rate,kmeans_cost";
@@ -278,7 +291,8 @@ std::string train_def_json(const TrainDef& def) {
             {"samples_per_instance", def.samples_per_instance},
             {"scale_advantage", def.reward.scale_advantage},
             {"entropy", def.entropy},
-            {"lr_schedule", def.lr_schedule}};
+            {"lr_schedule", def.lr_schedule},
+            {"gradient_chunk", def.gradient_chunk}};
   return j.dump(2) + "\n";
 }
 
@@ -323,6 +337,7 @@ std::string train_def_toml(const TrainDef& def) {
   line("validation-size", std::to_string(def.validation_size));
   line("checkpoint-every", std::to_string(def.checkpoint_every));
   line("threads", std::to_string(def.threads));
+  line("gradient-chunk", std::to_string(def.gradient_chunk));
   line("distance", quoted(def.distance));
   if (!def.scenario.empty()) {  // the map's flags need --scenario
     line("scenario", quoted(def.scenario));
@@ -378,6 +393,8 @@ TrainDef read_train_def(const fs::path& path) {
     def.reward.scale_advantage = j.value("scale_advantage", def.reward.scale_advantage);
     def.entropy = j.value("entropy", def.entropy);
     def.lr_schedule = j.value("lr_schedule", def.lr_schedule);
+    // Runs from before gradient chunks took the whole batch at once.
+    def.gradient_chunk = j.value("gradient_chunk", 0);
   } catch (const json::exception& e) {
     throw Error(path.string() + ": not an mrta training config: " + e.what());
   } catch (const Error& e) {
@@ -390,13 +407,24 @@ fs::path latest_agent_checkpoint(const fs::path& dir) { return read_latest(dir).
 
 // ---------------------------------------------------------------- training
 
-Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress)
+Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, distributed::Communicator& job)
     : def_((check(def), std::move(def))),
+      job_(job),
       agent_workers_(def_.threads),
       agent_(build_agent(def_)),
       trained_for_(record_of(def_)),
       sites_(site_pool_of(def_, agent_workers_, map_progress)),
-      env_(env_def(def_, def_.batch, sites_, agent_->waypoint_layout(), def_.distribution)) {
+      env_(env_def(def_, def_.batch, sites_, agent_->waypoint_layout(), def_.distribution)),
+      pass_(*agent_, def_.gradient_chunk > 0 ? def_.gradient_chunk : def_.batch, job) {
+  // The job's first exchange: a rank that failed above is heard here, and ranks set up differently are an error.
+  if (job_.size() > 1) {
+    distributed::check_same_job(job_, "build and training config", job_description(def_));
+    const int chunks = pass_.chunks(def_.batch);
+    if (job_.size() > chunks)
+      throw Error(fmt::format("train: {} ranks for {} gradient chunks (--batch {} in chunks of {}): give at most {} "
+                              "ranks, or a smaller --gradient-chunk",
+                              job_.size(), chunks, def_.batch, pass_.chunk(), chunks));
+  }
   agent_->set_workers(&agent_workers_);
   agent_->set_trained_for(trained_for_);
   // The validation cells, one environment per distribution they draw from.
@@ -418,9 +446,8 @@ Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress)
   // kmeans on the validation set, once: the bar the learned policy is measured against.
   auto kmeans = make_allocator("kmeans");
   kmeans_ = evaluate_cells(
-      [&](TaskAllocationEnv& env, const Observation& obs, Labels& labels) {
-        labels.resize(obs.waypoints.m, obs.waypoints.n);
-        for (int m = 0; m < obs.waypoints.m; ++m) {
+      [&](TaskAllocationEnv& env, const Observation& obs, Labels& labels, distributed::Share mine) {
+        for (int m = mine.begin; m < mine.end(); ++m) {
           const auto row = kmeans->allocate(obs.waypoints.instance(m), env.problem(), def_.validation_seed);
           for (int n = 0; n < obs.waypoints.n; ++n) labels(m, n) = row[n];
         }
@@ -438,16 +465,24 @@ ResetOptions Trainer::step_shape(std::uint64_t t) const {
   return shape;
 }
 
-Evaluation Trainer::evaluate_cells(
-    const std::function<void(TaskAllocationEnv&, const Observation&, Labels&)>& allocate, std::vector<Evaluation>* per_cell) {
+Evaluation Trainer::evaluate_cells(const Allocate& allocate, std::vector<Evaluation>* per_cell) {
   Evaluation mean;
   if (per_cell) per_cell->clear();
   Labels labels;
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     TaskAllocationEnv& env = *validation_envs_[static_cast<std::size_t>(cell_env_[c])];
     const Observation& obs = env.reset(def_.validation_seed, {cells_[c].robots, cells_[c].waypoints});
-    allocate(env, obs, labels);
-    const Evaluation e = evaluate(env.step(labels), def_.reward.penalty);
+    // Each rank allocates and plans the instances of its chunks; the costs are gathered in instance order.
+    const distributed::Share mine = pass_.owned_instances(obs.waypoints.m);
+    labels.setZero(obs.waypoints.m, obs.waypoints.n);
+    allocate(env, obs, labels, mine);
+    const StepResult& result = env.step(labels, nullptr, {mine.begin, mine.count});
+    std::vector<double> outcomes;
+    for (int m = mine.begin; m < mine.end(); ++m) {
+      outcomes.push_back(result.plans[m].cost);
+      outcomes.push_back(result.plans[m].degenerate ? 1.0 : 0.0);
+    }
+    const Evaluation e = evaluate(job_.allgather(outcomes), def_.reward.penalty);
     if (per_cell) per_cell->push_back(e);
     mean.mean_cost += e.mean_cost / static_cast<double>(cells_.size());
     mean.degenerate_rate += e.degenerate_rate / static_cast<double>(cells_.size());
@@ -457,9 +492,8 @@ Evaluation Trainer::evaluate_cells(
 
 Evaluation Trainer::evaluate_allocator(Allocator& allocator) {
   return evaluate_cells(
-      [&](TaskAllocationEnv& env, const Observation& obs, Labels& labels) {
-        labels.resize(obs.waypoints.m, obs.waypoints.n);
-        for (int m = 0; m < obs.waypoints.m; ++m) {
+      [&](TaskAllocationEnv& env, const Observation& obs, Labels& labels, distributed::Share mine) {
+        for (int m = mine.begin; m < mine.end(); ++m) {
           allocator.set_docks(obs.docks[m]);
           const auto row = allocator.allocate(obs.waypoints.instance(m), env.problem(), def_.validation_seed);
           for (int n = 0; n < obs.waypoints.n; ++n) labels(m, n) = row[n];
@@ -470,52 +504,69 @@ Evaluation Trainer::evaluate_allocator(Allocator& allocator) {
 
 MetricsRow Trainer::train_step() {
   const auto start = std::chrono::steady_clock::now();
+  const distributed::ExchangeStats exchanged_before = job_.stats();
   const std::uint64_t t = static_cast<std::uint64_t>(step_) + 1;
   const Observation& obs = env_.reset(derive_seed(def_.seed, 2 * t), step_shape(t));
   const int samples = def_.samples_per_instance, k = env_.robots(), n = env_.waypoints();
-  policy_.set_logits(agent_->forward(obs.features, obs.robots));
-  policy_.sample(derive_seed(def_.seed, 2 * t + 1), labels_, samples);
-  const StepResult& result = env_.step(labels_, &policy_.probabilities());
-  const Rewards rewards = combine_rewards(result, def_.reward, samples);
-
-  // loss = -mean_r(R_r · log p_r) over the M·S rows: d loss / d log p_r = -R_r / (M·S).
   const int batch = def_.batch, rows = batch * samples;
-  std::vector<double> weight(static_cast<std::size_t>(rows));
+  // This rank forwards, samples and plans the instances of its gradient chunks.
+  const distributed::Share mine = pass_.owned_instances(batch);
+  policy_.set_logits(pass_.forward(obs.features, obs.robots));
+  policy_.sample(derive_seed(def_.seed, 2 * t + 1), labels_, samples);  // row r from its own stream: any rank, same draw
+  const StepResult& result = env_.step(labels_, &policy_.probabilities(), {mine.begin, mine.count});
   const std::vector<double> log_p = policy_.log_prob(labels_);
-  double loss = 0.0;
-  for (int r = 0; r < rows; ++r) {
-    weight[r] = -rewards.total[r] / rows;
-    loss += weight[r] * log_p[r];
-  }
-  policy_.log_prob_gradient(labels_, weight, dlogits_);
-  const double entropy = policy_.mean_entropy();
-  if (def_.entropy > 0) {
-    loss -= def_.entropy * entropy;
-    policy_.add_entropy_gradient(-def_.entropy, dlogits_);
-  }
 
-  double rc_sum = 0.0;
-  for (int r = 0; r < rows; ++r) rc_sum += result.rc(r);
+  // λ·Rc(P_m) as a loss, differentiated through the probabilities of the allocatable rows of this rank's instances.
+  std::vector<double> rc_loss(static_cast<std::size_t>(mine.count), 0.0);
   if (def_.reward.mincut_as_loss) {
-    // λ·mean_m Rc(P_m), differentiated through the probabilities of the allocatable rows.
     const auto& allocatable = env_.allocatable_rows();
     if (dprobabilities_.m != batch || dprobabilities_.n != n || dprobabilities_.c != k)
       dprobabilities_ = Batch(batch, n, k);
     dprobabilities_.data.setZero();
     Eigen::MatrixXd s(static_cast<Eigen::Index>(allocatable.size()), k);
-    double rc_loss = 0.0;
-    for (int m = 0; m < batch; ++m) {
+    for (int m = mine.begin; m < mine.end(); ++m) {
       for (std::size_t a = 0; a < allocatable.size(); ++a) s.row(a) = policy_.probabilities().instance(m).row(allocatable[a]);
-      rc_loss += mincut_loss(env_.graph(m), s, &rc_gradient_).total();
+      rc_loss[m - mine.begin] = mincut_loss(env_.graph(m), s, &rc_gradient_).total();
       for (std::size_t a = 0; a < allocatable.size(); ++a)
         dprobabilities_.instance(m).row(allocatable[a]) = (def_.reward.lambda / batch) * rc_gradient_.row(a);
     }
-    loss += def_.reward.lambda * rc_loss / batch;
+  }
+
+  // Every rank's rows (R0, degenerate, Rc, log p) and instances (entropy, Rc loss), in instance order.
+  std::vector<double> my_rows, my_instances;
+  for (int r = mine.begin * samples; r < mine.end() * samples; ++r)
+    my_rows.insert(my_rows.end(), {result.plans[r].cost, result.degenerate(r) ? 1.0 : 0.0, result.rc(r), log_p[r]});
+  for (int m = mine.begin; m < mine.end(); ++m)
+    my_instances.insert(my_instances.end(), {policy_.entropy_sum(m), rc_loss[m - mine.begin]});
+  const std::vector<double> all_rows = job_.allgather(my_rows), all_instances = job_.allgather(my_instances);
+  std::vector<RowOutcome> outcomes(static_cast<std::size_t>(rows));
+  for (int r = 0; r < rows; ++r) outcomes[r] = {all_rows[4 * r], all_rows[4 * r + 1] != 0.0, all_rows[4 * r + 2]};
+  const Rewards rewards = combine_rewards(outcomes, def_.reward, samples);
+
+  // loss = -mean_r(R_r · log p_r) over the M·S rows: d loss / d log p_r = -R_r / (M·S).
+  std::vector<double> weight(static_cast<std::size_t>(rows));
+  double loss = 0.0;
+  for (int r = 0; r < rows; ++r) {
+    weight[r] = -rewards.total[r] / rows;
+    loss += weight[r] * all_rows[4 * r + 3];
+  }
+  policy_.log_prob_gradient(labels_, weight, dlogits_);
+  double entropy = 0.0, rc_loss_sum = 0.0;
+  for (int m = 0; m < batch; ++m) {
+    entropy += all_instances[2 * m];
+    rc_loss_sum += all_instances[2 * m + 1];
+  }
+  entropy /= static_cast<double>(batch) * n;
+  if (def_.entropy > 0) {
+    loss -= def_.entropy * entropy;
+    policy_.add_entropy_gradient(-def_.entropy, dlogits_);
+  }
+  if (def_.reward.mincut_as_loss) {
+    loss += def_.reward.lambda * rc_loss_sum / batch;
     policy_.add_probability_gradient(dprobabilities_, dlogits_);
   }
 
-  agent_->zero_grad();
-  agent_->backward(dlogits_);
+  pass_.backward(dlogits_);  // the whole batch's gradient, summed in chunk order on every rank
   if (def_.lr_schedule == "cosine")
     adam_->set_learning_rate(def_.adam.lr * 0.5 * (1.0 + std::cos(std::numbers::pi * static_cast<double>(t - 1) / def_.steps)));
   MetricsRow row;
@@ -526,10 +577,11 @@ MetricsRow Trainer::train_step() {
   row.step = step_;
   row.robots = k;
   row.waypoints = n;
-  double cost = 0.0, degenerate = 0.0;
+  double cost = 0.0, degenerate = 0.0, rc_sum = 0.0;
   for (int r = 0; r < rows; ++r) {
     cost += rewards.r0[r];
-    degenerate += result.degenerate(r) ? 1.0 : 0.0;
+    degenerate += outcomes[r].degenerate ? 1.0 : 0.0;
+    rc_sum += outcomes[r].rc;
   }
   row.mean_cost = cost / rows;
   row.degenerate_rate = degenerate / rows;
@@ -537,16 +589,24 @@ MetricsRow Trainer::train_step() {
   row.loss = loss;
   row.entropy = entropy;
   row.kmeans_cost = kmeans_.mean_cost;
-  row.steps_per_second = 1.0 / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row.steps_per_second = 1.0 / seconds;
+  const distributed::ExchangeStats& exchanged = job_.stats();
+  ++traffic_.steps;
+  traffic_.seconds += seconds;
+  traffic_.exchange.exchanges += exchanged.exchanges - exchanged_before.exchanges;
+  traffic_.exchange.bytes_sent += exchanged.bytes_sent - exchanged_before.bytes_sent;
+  traffic_.exchange.bytes_received += exchanged.bytes_received - exchanged_before.bytes_received;
+  traffic_.exchange.seconds += exchanged.seconds - exchanged_before.seconds;
   return row;
 }
 
 Evaluation Trainer::validate() {
   std::vector<Evaluation> per_cell;
   const Evaluation mean = evaluate_cells(
-      [&](TaskAllocationEnv&, const Observation& obs, Labels& labels) {
-        policy_.set_logits(agent_->forward(obs.features, obs.robots));
-        policy_.greedy(labels);
+      [&](TaskAllocationEnv&, const Observation& obs, Labels& labels, distributed::Share) {
+        policy_.set_logits(pass_.forward(obs.features, obs.robots));
+        policy_.greedy(labels);  // the other ranks' rows are argmaxes of zero logits, and not planned here
       },
       &per_cell);
   last_validation_.clear();
@@ -573,9 +633,13 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
   const auto checkpointed = [&] { return fs::exists(dir / "checkpoints" / "latest.json"); };
   auto refuse_a_run = [&] { throw Error(dir.string() + ": already holds a training run (use --resume, or another --out)"); };
   if (!resume && checkpointed()) refuse_a_run();  // before the lock file is written into it
-  const RunLock lock(dir);  // before anything is read or written: one writer per folder
-  remove_stale_temporaries(dir);
-  remove_stale_temporaries(dir / "checkpoints");
+  // Rank 0 is the folder's one writer; the other ranks only read a checkpoint to resume from.
+  std::optional<RunLock> lock;
+  if (writes()) {
+    lock.emplace(dir);  // before anything is read or written: one writer per folder
+    remove_stale_temporaries(dir);
+    remove_stale_temporaries(dir / "checkpoints");
+  }
   // A run killed before its first checkpoint left only its settings: it resumes from step 0,
   // and a fresh start may take its folder.
   if (resume) {
@@ -590,9 +654,19 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
   } else if (checkpointed()) {
     refuse_a_run();  // checkpointed since the check above
   }
-  create_folder(dir / "checkpoints");
-  write_file_atomically(dir / "config.json", train_def_json(def_));
-  write_file_atomically(dir / "config.toml", train_def_toml(def_));
+  if (job_.size() > 1) {
+    // Every rank resumes from the same state (a rank that failed above is heard here too).
+    std::string weights;
+    for (const ParamRef& p : agent_->parameters())
+      weights.append(reinterpret_cast<const char*>(p.value->data()), static_cast<std::size_t>(p.value->size()) * sizeof(double));
+    distributed::check_same_job(job_, "starting point",
+                                fmt::format("step {}\nweights {}\n", step_, distributed::fnv1a_hex(weights)));
+  }
+  if (writes()) {
+    create_folder(dir / "checkpoints");
+    write_file_atomically(dir / "config.json", train_def_json(def_));
+    write_file_atomically(dir / "config.toml", train_def_toml(def_));
+  }
 
   auto write_logs = [&] {
     write_file_atomically(dir / "metrics.csv", metrics_csv(metrics_));
@@ -610,11 +684,11 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
       // best.agent: the weights with the lowest validation cost so far, the ones to ship.
       if (!best_validation_ || e.mean_cost < *best_validation_) {
         best_validation_ = e.mean_cost;
-        agent_->save(dir / "checkpoints" / "best.agent");
+        if (writes()) agent_->save(dir / "checkpoints" / "best.agent");
       }
     }
     metrics_.push_back(row);
-    if (progress) {
+    if (progress && writes()) {
       std::string status = fmt::format("cost {:.3f}", row.mean_cost);
       for (auto it = metrics_.rbegin(); it != metrics_.rend(); ++it)
         if (it->validation_cost) {
@@ -623,6 +697,7 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
         }
       progress->update(step_, status);
     }
+    if (!writes()) continue;
     if (step_ % def_.checkpoint_every == 0 || last)
       save_checkpoint(dir);
     else if (row.validation_cost)

@@ -10,6 +10,13 @@
 // Step t draws its instances from derive_seed(seed, 2t) (and its K and N, when
 // they range, from derive_seed(that, 1)) and its samples from derive_seed(seed, 2t+1),
 // so a resumed run retraces a straight one exactly.
+// Spread over a job's ranks (distributed/communicator.hpp, docs/scale-out.md),
+// every rank draws the whole batch, forwards, samples and plans the instances
+// of its gradient chunks (learners/chunked_pass.hpp), and the ranks exchange
+// each row's R0, Rc and log p, so the baseline sees the whole batch; the
+// chunks' gradients are summed in chunk order. Validation is split the same
+// way. Weights and metrics (but wall time) are the same bits on any number of
+// ranks; rank 0 alone writes the run folder.
 #pragma once
 
 #include <filesystem>
@@ -20,10 +27,12 @@
 #include <vector>
 
 #include "agents/agent.hpp"
+#include "distributed/communicator.hpp"
 #include "env/rollout/grid.hpp"
 #include "env/task_allocation_env.hpp"
 #include "learners/adam.hpp"
 #include "learners/categorical_policy.hpp"
+#include "learners/chunked_pass.hpp"
 #include "learners/metrics.hpp"
 #include "learners/progress.hpp"
 #include "learners/train_def.hpp"
@@ -52,6 +61,13 @@ struct ValidationCell {
   int robots = 0, waypoints = 0;
 };
 
+// What this process's training steps cost and exchanged (wall time: it differs per run).
+struct StepTraffic {
+  int steps = 0;
+  double seconds = 0.0;                // in train_step, exchanges included
+  distributed::ExchangeStats exchange;  // the steps' exchanges only
+};
+
 struct CellEvaluation {
   ValidationCell cell;
   Evaluation agent, kmeans;
@@ -62,7 +78,10 @@ class Trainer {
   // Builds the agent (weights from derive_seed(seed, 0)), the training and
   // validation environments and the optimiser. Bad configuration: mrta::Error.
   // Training on a map, `map_progress` hears how far its grid distances are.
-  explicit Trainer(TrainDef def, const rollout::DistanceProgress& map_progress = {});
+  // Collective over `job`: its ranks must be given the same TrainDef (checked,
+  // but for threads) and take part in every call below but the accessors.
+  explicit Trainer(TrainDef def, const rollout::DistanceProgress& map_progress = {},
+                   distributed::Communicator& job = distributed::solo());
 
   // One policy update; returns its metrics row (validation left empty).
   MetricsRow train_step();
@@ -88,9 +107,11 @@ class Trainer {
 
   int step() const { return step_; }
   Agent& agent() { return *agent_; }
+  const Agent& agent() const { return *agent_; }
   const TrainDef& def() const { return def_; }
   const SitePool* sites() const { return sites_.get(); }  // the map's site pool, or null
   const std::vector<MetricsRow>& metrics() const { return metrics_; }
+  const StepTraffic& step_traffic() const { return traffic_; }
 
   // Checkpoints of this trainer's state (agent + optimiser + step) into `dir`.
   void save_checkpoint(const std::filesystem::path& dir);
@@ -98,11 +119,14 @@ class Trainer {
 
  private:
   ResetOptions step_shape(std::uint64_t t) const;  // K and N of step t
-  Evaluation evaluate_cells(const std::function<void(TaskAllocationEnv&, const Observation&, Labels&)>& allocate,
-                            std::vector<Evaluation>* per_cell);
+  // allocate(env, obs, labels, mine) fills the rows of this rank's instances `mine` of labels (M×N).
+  using Allocate = std::function<void(TaskAllocationEnv&, const Observation&, Labels&, distributed::Share)>;
+  Evaluation evaluate_cells(const Allocate& allocate, std::vector<Evaluation>* per_cell);
+  bool writes() const { return job_.rank() == 0; }  // rank 0 alone writes the run folder
   void write_validation_csv(const std::filesystem::path& dir) const;
 
   TrainDef def_;
+  distributed::Communicator& job_;
   WorkerPool agent_workers_;  // the agent's forward and backward; declared first, so it outlives the agent
   std::unique_ptr<Agent> agent_;
   TrainedFor trained_for_;
@@ -112,6 +136,7 @@ class Trainer {
   std::vector<std::unique_ptr<TaskAllocationEnv>> validation_envs_;  // one per distribution of cells_
   std::vector<int> cell_env_;                                       // cells_[c] is drawn by validation_envs_[cell_env_[c]]
   std::unique_ptr<Adam> adam_;
+  ChunkedPass pass_;  // the agent's forward and backward, in gradient chunks over the job's ranks
   CategoricalPolicy policy_;
   Labels labels_;
   Batch dlogits_, dprobabilities_;
@@ -121,6 +146,7 @@ class Trainer {
   std::vector<CellEvaluation> last_validation_;
   std::vector<std::string> validation_log_;  // validation.csv's rows: every validation of every cell
   int step_ = 0;
+  StepTraffic traffic_;
   std::vector<MetricsRow> metrics_;
   std::optional<double> best_validation_;
 };

@@ -40,11 +40,12 @@ std::string module_of(const std::string& path) {
 TEST(Layering, EveryModuleIncludesOnlyItselfAndTheModulesBelowIt) {
   const std::map<std::string, std::set<std::string>> may_include = {
       {"env", {"env"}},
+      {"distributed", {"distributed", "env"}},
       {"plots", {"plots", "env"}},
       {"solvers", {"solvers", "env"}},
       {"agents", {"agents", "env"}},
-      {"learners", {"learners", "agents", "solvers", "plots", "env"}},
-      {"benchmarks", {"benchmarks", "learners", "agents", "solvers", "plots", "env"}},
+      {"learners", {"learners", "agents", "solvers", "plots", "distributed", "env"}},
+      {"benchmarks", {"benchmarks", "learners", "agents", "solvers", "plots", "distributed", "env"}},
   };
   const fs::path root = test::source_file("");
   int files = 0;

@@ -1,0 +1,88 @@
+#include "learners/chunked_pass.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "env/error.hpp"
+
+namespace mrta {
+
+void slice_instances(const Batch& batch, int first, int count, Batch& out) {
+  if (out.m != count || out.n != batch.n || out.c != batch.c) out = Batch(count, batch.n, batch.c);
+  out.data = batch.data.middleRows(static_cast<Eigen::Index>(first) * batch.n, static_cast<Eigen::Index>(count) * batch.n);
+}
+
+ChunkedPass::ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm)
+    : agent_(agent), chunk_(chunk), comm_(comm) {
+  if (chunk < 1) throw Error("gradient chunks must hold at least 1 instance (got " + std::to_string(chunk) + ")");
+}
+
+int ChunkedPass::chunks(int instances) const { return (instances + chunk_ - 1) / chunk_; }
+
+distributed::Share ChunkedPass::owned_instances(int instances) const {
+  const distributed::Share mine = distributed::share_of(chunks(instances), comm_.rank(), comm_.size());
+  const int first = std::min(mine.begin * chunk_, instances), last = std::min(mine.end() * chunk_, instances);
+  return {first, last - first};
+}
+
+const Batch& ChunkedPass::forward_chunk(int c) {
+  const int first = c * chunk_, count = std::min(chunk_, features_.m - first);
+  slice_instances(features_, first, count, chunk_features_);
+  slice_instances(robots_, first, count, chunk_robots_);
+  live_chunk_ = c;
+  return agent_.forward(chunk_features_, chunk_robots_);
+}
+
+const Batch& ChunkedPass::forward(const Batch& features, const Batch& robots) {
+  features_ = features;
+  robots_ = robots;
+  live_chunk_ = -1;
+  // K is the robot tokens' (an agent of fixed K checks that they agree with it).
+  if (logits_.m != features.m || logits_.n != features.n || logits_.c != robots.n)
+    logits_ = Batch(features.m, features.n, robots.n);
+  logits_.data.setZero();
+  const distributed::Share mine = distributed::share_of(chunks(features.m), comm_.rank(), comm_.size());
+  for (int c = mine.begin; c < mine.end(); ++c) {
+    const Batch& out = forward_chunk(c);
+    logits_.data.middleRows(static_cast<Eigen::Index>(c) * chunk_ * features.n, out.data.rows()) = out.data;
+  }
+  return logits_;
+}
+
+void ChunkedPass::backward(const Batch& dlogits) {
+  if (dlogits.m != logits_.m || dlogits.n != logits_.n || dlogits.c != logits_.c)
+    throw Error("chunked backward: dlogits do not have the last forward's shape");
+  const int all_chunks = chunks(features_.m);
+  const distributed::Share mine = distributed::share_of(all_chunks, comm_.rank(), comm_.size());
+  const auto params = agent_.parameters();
+  const auto size = static_cast<Eigen::Index>(agent_.parameter_count());
+  gradients_.resize(static_cast<std::size_t>(mine.count * size));
+  // The live chunk first: the agent still holds its activations, so one forward is saved.
+  for (int c = mine.end() - 1; c >= mine.begin; --c) {
+    if (c != live_chunk_) forward_chunk(c);
+    const int first = c * chunk_, count = std::min(chunk_, features_.m - first);
+    slice_instances(dlogits, first, count, chunk_dlogits_);
+    agent_.zero_grad();
+    agent_.backward(chunk_dlogits_);
+    Eigen::Index at = (c - mine.begin) * size;
+    for (const ParamRef& p : params) {
+      std::copy_n(p.grad->data(), p.grad->size(), gradients_.data() + at);
+      at += p.grad->size();
+    }
+  }
+  const std::vector<double> all = comm_.allgather(gradients_);
+  if (static_cast<Eigen::Index>(all.size()) != all_chunks * size)
+    throw Error("chunked backward: the ranks' gradients do not add up to " + std::to_string(all_chunks) + " chunks");
+  // The sum in chunk order, whichever rank computed which chunk.
+  agent_.zero_grad();
+  for (int c = 0; c < all_chunks; ++c) {
+    Eigen::Index at = c * size;
+    for (const ParamRef& p : params) {
+      Eigen::Map<Eigen::VectorXd>(p.grad->data(), p.grad->size()) +=
+          Eigen::Map<const Eigen::VectorXd>(all.data() + at, p.grad->size());
+      at += p.grad->size();
+    }
+  }
+}
+
+}  // namespace mrta
