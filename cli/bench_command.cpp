@@ -18,6 +18,8 @@
 #include "cli/bench_table.hpp"
 #include "cli/commands.hpp"
 #include "cli/config_file.hpp"
+#include "distributed/job.hpp"
+#include "distributed/same_job.hpp"
 #include "env/atomic_file.hpp"
 #include "env/error.hpp"
 
@@ -70,17 +72,18 @@ std::string command_line(const BenchArgs& args) {
   return line;
 }
 
-std::string provenance(const BenchArgs& args) {
+std::string provenance(const BenchArgs& args, int ranks, int threads) {
   const std::string notes = bench::suite_notes(args.suite).empty() ? "" : bench::suite_notes(args.suite) + "\n\n";
   const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   return fmt::format(
       "# mrta bench {}\n\n"
       "- command: `{}`{}\n- date: {:%Y-%m-%d %H:%M} UTC\n- machine: {}, {} hardware threads\n"
-      "- build: GCC {}, -march={}\n\n"
+      "- build: GCC {}, -march={}{}\n\n"
       "Costs in the instance's distance units; time is one allocate-and-plan (with refine: and the search). "
       "Route sizes are per robot, largest tour first. *Italic* rows are quoted from the literature.\n\n{}",
       args.suite, command_line(args), args.quick ? " (quick: a smoke test, not a result)" : "", fmt::gmtime(now),
-      cpu_model(), std::thread::hardware_concurrency(), __VERSION__, MRTA_BUILD_ARCH, notes);
+      cpu_model(), std::thread::hardware_concurrency(), __VERSION__, MRTA_BUILD_ARCH,
+      ranks > 1 ? fmt::format("\n- ranks: {} MPI ranks of {} threads each (times are per rank)", ranks, threads) : "", notes);
 }
 
 }  // namespace
@@ -111,7 +114,7 @@ void add_bench(CLI::App& app, distributed::Communicator& job) {
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
   add_config_option(*cmd, args->config);
 
-  cmd->callback([args, cmd] {
+  cmd->callback([args, cmd, &job] {
     apply_config_file(*cmd, args->config);
     if (args->refine.empty()) args->refine = bench::default_refine(args->suite);
     bench::SuiteDef def;
@@ -121,7 +124,7 @@ void add_bench(CLI::App& app, distributed::Communicator& job) {
     def.agents = args->agents;
     def.shipped = !args->no_shipped;
     def.quick = args->quick;
-    def.threads = args->threads;
+    def.threads = args->threads == 0 ? distributed::threads_per_rank() : args->threads;
     def.search_runs = args->search_runs;
     if (args->quick) {
       def.refine = {2, 0.0};
@@ -131,13 +134,21 @@ void add_bench(CLI::App& app, distributed::Communicator& job) {
       def.search = parse_search_budget(args->search_budget);
     }
     if (def.repetitions < 0) throw Error("bench: --repetitions must be 0 (the default) or more");
-    const auto rows = bench::run_suite(args->suite, def, args->quiet);
+    if (job.size() > 1) {
+      // The ranks must run one suite with one build; the threads per rank may differ.
+      std::string description = "build " + distributed::build_fingerprint() + "\n" + command_line(*args) + "\n" +
+                                "tsplib " + def.tsplib.string() + "\n";
+      for (const auto& agent : def.agents) description += "agent " + agent + "\n";
+      distributed::check_same_job(job, "bench settings", description);
+    }
+    const auto rows = bench::run_suite(args->suite, def, args->quiet || job.rank() != 0, job);
+    if (job.rank() != 0) return;  // rank 0 writes the tables
     const std::string table = bench::bench_markdown(rows);
     const std::filesystem::path out(args->out);
     create_folder(out);
     const auto csv = out / (args->suite + ".csv");
     write_file_atomically(csv, bench::bench_csv(rows));
-    write_file_atomically(out / (args->suite + ".md"), provenance(*args) + table);
+    write_file_atomically(out / (args->suite + ".md"), provenance(*args, job.size(), def.threads) + table);
     plots::BarChart chart = bench_chart(csv, BenchView::gap);
     chart.title = bench_chart_title("mrta bench " + args->suite, chart);
     write_file_atomically(out / (args->suite + ".svg"), plots::bar_chart_svg(chart));

@@ -10,10 +10,12 @@ namespace mrta::distributed {
 
 namespace {
 
-// "rank 1 of 3: <message>", one line per distinct message ("ranks 1, 2 of 3: ...").
+// "rank 1 of 3: <message>", one line per distinct message ("ranks 1, 2 of 3: ..."),
+// or just the message when every rank failed with it.
 std::string describe_failures(const std::vector<std::pair<int, std::string>>& failures, int size) {
   std::map<std::string, std::vector<int>> by_message;
   for (const auto& [rank, message] : failures) by_message[message].push_back(rank);
+  if (by_message.size() == 1 && static_cast<int>(failures.size()) == size) return by_message.begin()->first;
   std::string text;
   for (const auto& [message, ranks] : by_message) {
     if (!text.empty()) text += "; ";

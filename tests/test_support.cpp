@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -29,12 +30,15 @@ std::filesystem::path scratch_dir(const std::string& tag) {
   return dir;
 }
 
-CliResult run_cli(const std::string& args) {
-  static int counter = 0;
+std::string cli_path() { return std::string("'") + MRTA_CLI_PATH + "'"; }
+
+CliResult run_cli(const std::string& args) { return run_shell(cli_path() + " " + args); }
+
+CliResult run_shell(const std::string& command_line) {
+  static std::atomic<int> counter = 0;
   const auto dir = scratch_dir("cli-" + std::to_string(counter++));
   const auto out = dir / "stdout", err = dir / "stderr";
-  const std::string command = std::string("'") + MRTA_CLI_PATH + "' " + args + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
+  const std::string command = command_line + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(command.c_str());
   CliResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

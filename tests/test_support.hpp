@@ -25,6 +25,9 @@ struct CliResult {
 };
 // Runs the built `mrta` binary with `args` (a shell-quoted string).
 CliResult run_cli(const std::string& args);
+// Runs a shell command line; cli_path() is the built `mrta`, quoted for the shell.
+CliResult run_shell(const std::string& command);
+std::string cli_path();
 
 // The message of the mrta::Error that f throws, or "(no error)".
 inline std::string error_of(const std::function<void()>& f) {

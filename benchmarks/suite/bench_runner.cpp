@@ -4,6 +4,7 @@
 
 #include "learners/agent_allocator.hpp"
 #include "solvers/allocator.hpp"
+#include "distributed/share.hpp"
 #include "solvers/search_allocator.hpp"
 
 namespace mrta::bench {
@@ -47,13 +48,33 @@ BenchRow row_of(const Cell& cell, const std::string& method) {
   return row;
 }
 
+// [cost, seconds, degenerate, K, K route sizes] per solution, and back.
+void encode(const SolutionSummary& s, std::vector<double>& out) {
+  out.insert(out.end(), {s.cost, s.seconds, s.degenerate ? 1.0 : 0.0, static_cast<double>(s.route_sizes.size())});
+  out.insert(out.end(), s.route_sizes.begin(), s.route_sizes.end());
+}
+std::vector<SolutionSummary> decode(const std::vector<double>& values) {
+  std::vector<SolutionSummary> all;
+  for (std::size_t at = 0; at < values.size();) {
+    SolutionSummary s{values[at], values[at + 1], values[at + 2] != 0.0, {}};
+    const auto robots = static_cast<std::size_t>(values[at + 3]);
+    for (std::size_t k = 0; k < robots; ++k) s.route_sizes.push_back(static_cast<int>(values[at + 4 + k]));
+    at += 4 + robots;
+    all.push_back(std::move(s));
+  }
+  return all;
+}
+
 }  // namespace
 
-std::vector<Solution> run_method(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool) {
+std::vector<SolutionSummary> run_method(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool,
+                                        distributed::Communicator& job) {
+  const distributed::Share mine = distributed::share_of(repetitions, job.rank(), job.size());
   // One allocator per worker: agents keep activations, allocators scratch.
   std::vector<std::unique_ptr<Allocator>> allocators(static_cast<std::size_t>(pool.workers()));
-  std::vector<Solution> solutions(static_cast<std::size_t>(repetitions));
-  pool.run(repetitions, [&](int r, int worker) {
+  std::vector<SolutionSummary> solutions(static_cast<std::size_t>(mine.count));
+  pool.run(mine.count, [&, first = mine.begin](int i, int worker) {
+    const int r = first + i;
     auto& allocator = allocators[static_cast<std::size_t>(worker)];
     if (!allocator) allocator = make_method_allocator(method);
     SolveDef def;
@@ -62,14 +83,17 @@ std::vector<Solution> run_method(const Cell& cell, const Method& method, int rep
     def.seed = static_cast<std::uint64_t>(r);
     def.refine = method.refine;
     def.samples = method.samples;
-    solutions[static_cast<std::size_t>(r)] = solve(cell.instance(r), def, *allocator);
+    solutions[static_cast<std::size_t>(i)] = summary_of(solve(cell.instance(r), def, *allocator));
   });
-  return solutions;
+  std::vector<double> encoded;
+  for (const SolutionSummary& s : solutions) encode(s, encoded);
+  return decode(job.allgather(encoded));
 }
 
-BenchRow measure(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool) {
+BenchRow measure(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool,
+                 distributed::Communicator& job) {
   BenchRow row = row_of(cell, method.label);
-  summarise(run_method(cell, method, repetitions, pool), row);
+  summarise(run_method(cell, method, repetitions, pool, job), row);
   return row;
 }
 

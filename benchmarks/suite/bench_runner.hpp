@@ -6,7 +6,8 @@
 // time for a fixed cell) with seed r: for a baseline one seeded run; for an
 // agent one sample of its policy (seed r), its greedy allocation, or the best
 // of `samples` policy samples; `search` and `+refine` rows take their budget
-// from the method.
+// from the method. Spread over a job's ranks, the repetitions are split
+// between them and the table is the same but for its times.
 #pragma once
 
 #include <functional>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "benchmarks/suite/bench_table.hpp"
+#include "distributed/communicator.hpp"
 #include "env/instance.hpp"
 #include "env/parallel.hpp"
 #include "solvers/solve.hpp"
@@ -59,10 +61,14 @@ struct Cell {
 };
 
 // Solutions of `repetitions` repetitions, in order. Bad method or cell: mrta::Error.
-std::vector<Solution> run_method(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool);
+// Collective over `job`: each rank solves its contiguous share of the
+// repetitions (distributed/share.hpp) and every rank gets all of them.
+std::vector<SolutionSummary> run_method(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool,
+                                        distributed::Communicator& job = distributed::solo());
 
 // run_method summarised into a row of the table.
-BenchRow measure(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool);
+BenchRow measure(const Cell& cell, const Method& method, int repetitions, WorkerPool& pool,
+                 distributed::Communicator& job = distributed::solo());
 
 // A row quoting a published value for the cell.
 BenchRow published_row(const Cell& cell, const std::string& method, double cost);

@@ -55,16 +55,27 @@ std::optional<double> BenchRow::gap_to_reference_pct() const {
   return 100.0 * (mean_cost / *reference_cost - 1.0);
 }
 
+SolutionSummary summary_of(const Solution& solution) {
+  SolutionSummary s{solution.plan.cost, solution.seconds, solution.plan.degenerate, {}};
+  for (const auto& route : solution.plan.routes) s.route_sizes.push_back(static_cast<int>(route.size()));
+  return s;
+}
+
 void summarise(const std::vector<Solution>& solutions, BenchRow& row) {
+  std::vector<SolutionSummary> summaries;
+  for (const Solution& s : solutions) summaries.push_back(summary_of(s));
+  summarise(summaries, row);
+}
+
+void summarise(const std::vector<SolutionSummary>& solutions, BenchRow& row) {
   std::vector<double> costs, seconds;
   std::vector<double> sizes;  // per robot, largest first, summed over solutions
   int degenerate = 0;
-  for (const Solution& s : solutions) {
-    costs.push_back(s.plan.cost);
+  for (const SolutionSummary& s : solutions) {
+    costs.push_back(s.cost);
     seconds.push_back(s.seconds);
-    degenerate += s.plan.degenerate;
-    std::vector<double> own;
-    for (const auto& route : s.plan.routes) own.push_back(static_cast<double>(route.size()));
+    degenerate += s.degenerate;
+    std::vector<double> own(s.route_sizes.begin(), s.route_sizes.end());
     std::sort(own.begin(), own.end(), std::greater<>());
     sizes.resize(std::max(sizes.size(), own.size()), 0.0);
     for (std::size_t k = 0; k < own.size(); ++k) sizes[k] += own[k];

@@ -35,8 +35,17 @@ struct BenchRow {
   std::optional<double> gap_to_reference_pct() const;  // 100·(mean/reference − 1)
 };
 
+// What a table keeps of one solution: small enough to gather from MPI ranks.
+struct SolutionSummary {
+  double cost = 0.0, seconds = 0.0;
+  bool degenerate = false;
+  std::vector<int> route_sizes;  // waypoints per robot, in robot order
+};
+SolutionSummary summary_of(const Solution& solution);
+
 // Statistics of repeated solutions into `row` (mean and sample SD of cost and
 // time, best cost, route sizes largest first, degenerate share).
+void summarise(const std::vector<SolutionSummary>& solutions, BenchRow& row);
 void summarise(const std::vector<Solution>& solutions, BenchRow& row);
 
 // The CSV header and rows, columns in the order `mrta plot bench` documents.

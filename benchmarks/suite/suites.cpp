@@ -303,7 +303,7 @@ std::string suite_notes(const std::string& suite) {
          "Hu et al. 2020), quoted with the other italic rows from DAN Table 1 (Cao et al., DARS 2022).";
 }
 
-std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bool quiet) {
+std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bool quiet, distributed::Communicator& job) {
   const auto plans = plans_of(name, def);
   int total = 0, done = 0;
   for (const auto& plan : plans) total += static_cast<int>(plan.methods.size()) + plan.search_reference;
@@ -323,13 +323,13 @@ std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bo
       // A fixed instance: the best of a few seeded runs. Generated instances:
       // one run per instance, and the others' gaps are to its mean.
       const bool fixed = plan.cell.fixed;
-      BenchRow row = measure(plan.cell, search, fixed ? (def.quick ? 1 : def.search_runs) : plan.repetitions, workers);
+      BenchRow row = measure(plan.cell, search, fixed ? (def.quick ? 1 : def.search_runs) : plan.repetitions, workers, job);
       search_best = fixed ? row.best_cost : row.mean_cost;
       rows.push_back(row);
       advance("search");
     }
     for (const Method& method : plan.methods) {
-      rows.push_back(measure(plan.cell, method, plan.repetitions, workers));
+      rows.push_back(measure(plan.cell, method, plan.repetitions, workers, job));
       advance(method.label);
     }
     for (const Published& quoted : plan.published) rows.push_back(published_row(plan.cell, quoted.method, quoted.cost));

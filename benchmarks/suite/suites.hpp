@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "benchmarks/suite/bench_table.hpp"
+#include "distributed/communicator.hpp"
 #include "learners/progress.hpp"
 #include "solvers/mtsp_search.hpp"
 
@@ -57,7 +58,9 @@ std::string suite_notes(const std::string& suite);
 
 // Runs suite `name` (unknown: mrta::Error listing suite_names). A missing
 // TSPLIB file is an mrta::Error naming it. Progress with an ETA goes to stderr
-// unless quiet.
-std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bool quiet);
+// unless quiet. Collective over `job`: every method's repetitions are split
+// over its ranks, and every rank returns the same rows (but for times).
+std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bool quiet,
+                                distributed::Communicator& job = distributed::solo());
 
 }  // namespace mrta::bench

@@ -1,0 +1,138 @@
+// mrta train and mrta bench under mpirun, as a cluster runs them: the same
+// bits as the plain run on 2 and 3 ranks, resume on another rank count, and a
+// failing rank ending the job with exit code 2 and its message on rank 0.
+// Skipped when mrta was built without MPI (MRTA_MPI) or mpirun is missing.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace mrta {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string mpirun(int ranks) {
+  return "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " + test::cli_path();
+}
+
+void skip_without_mpi() {
+#ifndef MRTA_MPI
+  GTEST_SKIP() << "mrta was built without MPI (MRTA_MPI=OFF)";
+#endif
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun is not installed";
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A CSV without the columns whose names contain `drop` (wall times).
+std::string csv_without(const fs::path& path, const std::string& drop) {
+  std::istringstream in(read(path));
+  std::string out, line;
+  std::vector<bool> keep;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::string field;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) {
+        fields.push_back(field);
+        field.clear();
+      } else {
+        field += c;
+      }
+    }
+    fields.push_back(field);
+    if (keep.empty())
+      for (const auto& name : fields) keep.push_back(name.find(drop) == std::string::npos);
+    for (std::size_t i = 0; i < fields.size(); ++i)
+      if (i >= keep.size() || keep[i]) out += fields[i] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+const std::string train_args =
+    " train --agent moe --agent-option hidden=16 --waypoints 16 --robots 3 --batch 12 --gradient-chunk 4 "
+    "--samples-per-instance 2 --baseline instance --validate-every 2 --validation-size 8 --checkpoint-every 2 "
+    "--threads 1 --seed 5 --quiet";
+
+TEST(MpiRuns, TrainingOnTwoAndThreeRanksIsThePlainRunBitForBit) {
+  skip_without_mpi();
+  const fs::path dir = test::scratch_dir("mpi-train");
+  ASSERT_EQ(test::run_cli(train_args + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
+  for (int ranks : {2, 3}) {
+    const fs::path run = dir / std::to_string(ranks);
+    const auto result = test::run_shell(mpirun(ranks) + train_args + " --steps 4 --out '" + run.string() + "'");
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(read(run / "checkpoints" / "step-0000004.agent"), read(dir / "plain" / "checkpoints" / "step-0000004.agent"));
+    EXPECT_EQ(csv_without(run / "metrics.csv", "steps_per_second"), csv_without(dir / "plain" / "metrics.csv", "steps_per_second"));
+    EXPECT_EQ(read(run / "validation.csv"), read(dir / "plain" / "validation.csv"));
+    EXPECT_NE(read(run / "exchange.json").find("\"ranks\": " + std::to_string(ranks)), std::string::npos);
+  }
+}
+
+TEST(MpiRuns, AResumeOnAnotherNumberOfRanksContinuesThePlainRun) {
+  skip_without_mpi();
+  const fs::path dir = test::scratch_dir("mpi-resume");
+  ASSERT_EQ(test::run_cli(train_args + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
+  const std::string out = " --out '" + (dir / "run").string() + "'";
+  ASSERT_EQ(test::run_shell(mpirun(3) + train_args + " --steps 2" + out).exit_code, 0);
+  const auto resumed = test::run_shell(mpirun(2) + " train --resume --steps 4 --threads 1 --quiet" + out);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(read(dir / "run" / "checkpoints" / "step-0000004.agent"),
+            read(dir / "plain" / "checkpoints" / "step-0000004.agent"));
+}
+
+TEST(MpiRuns, AQuickBenchOnTwoRanksWritesThePlainRunsTable) {
+  skip_without_mpi();
+  const fs::path dir = test::scratch_dir("mpi-bench");
+  const std::string args = " bench dan --quick --threads 1 --quiet --out '";
+  ASSERT_EQ(test::run_cli(args + (dir / "plain").string() + "'").exit_code, 0);
+  const auto result = test::run_shell(mpirun(2) + args + (dir / "2").string() + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::string plain = csv_without(dir / "plain" / "dan.csv", "seconds");
+  EXPECT_GT(std::count(plain.begin(), plain.end(), '\n'), 50);
+  EXPECT_EQ(csv_without(dir / "2" / "dan.csv", "seconds"), plain);
+}
+
+TEST(MpiRuns, ARankWithABadInputEndsTheJobWithExitCodeTwoAndItsMessage) {
+  skip_without_mpi();
+  const fs::path dir = test::scratch_dir("mpi-fail");
+  const std::string good = test::cli_path() + train_args + " --steps 2 --out '" + (dir / "run").string() + "'";
+  // Rank 1 alone is given a file that is not there (MPMD: one command line per rank).
+  const auto result = test::run_shell("mpirun --allow-run-as-root --oversubscribe -np 1 " + good + " : -np 1 " + good +
+                                      " --config '" + (dir / "missing.toml").string() + "'");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("mrta: error: rank 1 of 2: --config"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("missing.toml"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(dir / "run" / "checkpoints")) << "nothing is written when a rank fails at the start";
+}
+
+TEST(MpiRuns, RanksStartedWithDifferentSettingsAreAnError) {
+  skip_without_mpi();
+  const fs::path dir = test::scratch_dir("mpi-mismatch");
+  const std::string good = test::cli_path() + train_args + " --steps 2 --out '" + (dir / "run").string() + "'";
+  const auto result = test::run_shell("mpirun --allow-run-as-root --oversubscribe -np 1 " + good + " : -np 1 " + good +
+                                      " --lr 0.5");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("rank 1 of 2 runs another job than rank 0"), std::string::npos) << result.err;
+}
+
+TEST(MpiRuns, CommandsThatRunOnOneProcessRefuseToSpread) {
+  skip_without_mpi();
+  const auto result = test::run_shell(mpirun(2) + " solve --random 10 --robots 2");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("mrta solve runs on one process"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace mrta
