@@ -38,7 +38,8 @@ CliResult run_shell(const std::string& command_line) {
   static std::atomic<int> counter = 0;
   const auto dir = scratch_dir("cli-" + std::to_string(counter++));
   const auto out = dir / "stdout", err = dir / "stderr";
-  const std::string command = command_line + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+  // In a subshell, so the redirections take a whole command list.
+  const std::string command = "(" + command_line + ") >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(command.c_str());
   CliResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -2,6 +2,7 @@
 // bits as the plain run on 2 and 3 ranks, resume on another rank count, and a
 // failing rank ending the job with exit code 2 and its message on rank 0.
 // Skipped when mrta was built without MPI (MRTA_MPI) or mpirun is missing.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -63,15 +64,18 @@ std::string csv_without(const fs::path& path, const std::string& drop) {
 const std::string train_args =
     " train --agent moe --agent-option hidden=16 --waypoints 16 --robots 3 --batch 12 --gradient-chunk 4 "
     "--samples-per-instance 2 --baseline instance --validate-every 2 --validation-size 8 --checkpoint-every 2 "
-    "--threads 1 --seed 5 --quiet";
+    "--seed 5 --quiet";
+const std::string one_thread = " --threads 1";
 
 TEST(MpiRuns, TrainingOnTwoAndThreeRanksIsThePlainRunBitForBit) {
   skip_without_mpi();
   const fs::path dir = test::scratch_dir("mpi-train");
-  ASSERT_EQ(test::run_cli(train_args + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
+  ASSERT_EQ(test::run_cli(train_args + one_thread + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
   for (int ranks : {2, 3}) {
     const fs::path run = dir / std::to_string(ranks);
-    const auto result = test::run_shell(mpirun(ranks) + train_args + " --steps 4 --out '" + run.string() + "'");
+    // Threads inside the ranks change nothing either.
+    const std::string threads = ranks == 2 ? " --threads 2" : one_thread;
+    const auto result = test::run_shell(mpirun(ranks) + train_args + threads + " --steps 4 --out '" + run.string() + "'");
     ASSERT_EQ(result.exit_code, 0) << result.err;
     EXPECT_EQ(read(run / "checkpoints" / "step-0000004.agent"), read(dir / "plain" / "checkpoints" / "step-0000004.agent"));
     EXPECT_EQ(csv_without(run / "metrics.csv", "steps_per_second"), csv_without(dir / "plain" / "metrics.csv", "steps_per_second"));
@@ -83,9 +87,9 @@ TEST(MpiRuns, TrainingOnTwoAndThreeRanksIsThePlainRunBitForBit) {
 TEST(MpiRuns, AResumeOnAnotherNumberOfRanksContinuesThePlainRun) {
   skip_without_mpi();
   const fs::path dir = test::scratch_dir("mpi-resume");
-  ASSERT_EQ(test::run_cli(train_args + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
+  ASSERT_EQ(test::run_cli(train_args + one_thread + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
   const std::string out = " --out '" + (dir / "run").string() + "'";
-  ASSERT_EQ(test::run_shell(mpirun(3) + train_args + " --steps 2" + out).exit_code, 0);
+  ASSERT_EQ(test::run_shell(mpirun(3) + train_args + one_thread + " --steps 2" + out).exit_code, 0);
   const auto resumed = test::run_shell(mpirun(2) + " train --resume --steps 4 --threads 1 --quiet" + out);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(read(dir / "run" / "checkpoints" / "step-0000004.agent"),
@@ -107,7 +111,7 @@ TEST(MpiRuns, AQuickBenchOnTwoRanksWritesThePlainRunsTable) {
 TEST(MpiRuns, ARankWithABadInputEndsTheJobWithExitCodeTwoAndItsMessage) {
   skip_without_mpi();
   const fs::path dir = test::scratch_dir("mpi-fail");
-  const std::string good = test::cli_path() + train_args + " --steps 2 --out '" + (dir / "run").string() + "'";
+  const std::string good = test::cli_path() + train_args + one_thread + " --steps 2 --out '" + (dir / "run").string() + "'";
   // Rank 1 alone is given a file that is not there (MPMD: one command line per rank).
   const auto result = test::run_shell("mpirun --allow-run-as-root --oversubscribe -np 1 " + good + " : -np 1 " + good +
                                       " --config '" + (dir / "missing.toml").string() + "'");
@@ -117,10 +121,35 @@ TEST(MpiRuns, ARankWithABadInputEndsTheJobWithExitCodeTwoAndItsMessage) {
   EXPECT_FALSE(fs::exists(dir / "run" / "checkpoints")) << "nothing is written when a rank fails at the start";
 }
 
+TEST(MpiRuns, AfterARankIsKilledTheLatestCheckpointResumesToThePlainRun) {
+  skip_without_mpi();
+  const fs::path dir = test::scratch_dir("mpi-kill");
+  const fs::path run = dir / "killed-run";
+  // Long enough that the job is still running when rank 1 is killed after the first checkpoints.
+  const std::string job = mpirun(2) + train_args + one_thread + " --steps 100000 --out '" + run.string() + "'";
+  const auto killed = test::run_shell("(" + job + ") & job=$!; until [ -f '" + (run / "checkpoints" / "step-0000004.agent").string() +
+                                      "' ]; do sleep 0.05; done; pkill -KILL -n -f -- '--out " + run.string() +
+                                      "'; wait $job");
+  EXPECT_NE(killed.exit_code, 0) << "mpirun ends the job when a rank dies";
+  const std::string latest = read(run / "checkpoints" / "latest.json");
+  const auto at = latest.find("\"step\":");
+  ASSERT_NE(at, std::string::npos) << latest;
+  const int step = std::stoi(latest.substr(at + 7));
+  ASSERT_GE(step, 2);
+  // Resume on one plain process, two steps past the checkpoint, and compare with a straight run.
+  const std::string steps = " --steps " + std::to_string(step + 2);
+  const auto resumed = test::run_cli(" train --resume --threads 1 --quiet" + steps + " --out '" + run.string() + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  ASSERT_EQ(test::run_cli(train_args + one_thread + steps + " --out '" + (dir / "plain").string() + "'").exit_code, 0);
+  const std::string name = fmt::format("step-{:07}.agent", step + 2);
+  EXPECT_EQ(read(run / "checkpoints" / name), read(dir / "plain" / "checkpoints" / name));
+  EXPECT_EQ(csv_without(run / "metrics.csv", "steps_per_second"), csv_without(dir / "plain" / "metrics.csv", "steps_per_second"));
+}
+
 TEST(MpiRuns, RanksStartedWithDifferentSettingsAreAnError) {
   skip_without_mpi();
   const fs::path dir = test::scratch_dir("mpi-mismatch");
-  const std::string good = test::cli_path() + train_args + " --steps 2 --out '" + (dir / "run").string() + "'";
+  const std::string good = test::cli_path() + train_args + one_thread + " --steps 2 --out '" + (dir / "run").string() + "'";
   const auto result = test::run_shell("mpirun --allow-run-as-root --oversubscribe -np 1 " + good + " : -np 1 " + good +
                                       " --lr 0.5");
   EXPECT_EQ(result.exit_code, 2);
