@@ -1,6 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(mrta VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Learning multi-robot task allocation with deep reinforcement learning")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -75,7 +77,15 @@ foreach(module IN LISTS MRTA_MODULES)
   list(APPEND MRTA_SOURCES ${module_sources})
 endforeach()
 add_library(mrta_core STATIC ${MRTA_SOURCES})
-target_include_directories(mrta_core PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(mrta::mrta ALIAS mrta_core)
+# Installed, the headers keep their module folders under include/mrta (`#include "agents/agent.hpp"`).
+target_include_directories(mrta_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mrta>)
+if(NOT mrta_arch STREQUAL "none")
+  # A program built against the installed library must see Eigen's types as the library does
+  # (their alignment follows the instruction set), so it compiles for the same one.
+  target_compile_options(mrta_core INTERFACE $<INSTALL_INTERFACE:-march=${mrta_arch}>)
+endif()
 # Eigen's matrix products take their packing scratch from the heap above this
 # size; 1 MiB keeps forward/backward of the default agents allocation-free.
 target_compile_definitions(mrta_core PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=1048576)
@@ -119,3 +129,21 @@ endif()
 if(MRTA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# `cmake --install`: the program, the library (exported as mrta::mrta) and its
+# headers, the shipped models, and the CMake package for find_package(mrta).
+set_target_properties(mrta_core PROPERTIES EXPORT_NAME mrta)
+install(TARGETS mrta RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS mrta_core EXPORT mrtaTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(module IN ITEMS env distributed plots solvers agents learners)
+  install(DIRECTORY ${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrta FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+# The program finds them at ../share/mrta/models from wherever it is (learners/agent_allocator.hpp).
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mrta/models)
+set(mrta_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mrta)
+install(EXPORT mrtaTargets NAMESPACE mrta:: DESTINATION ${mrta_package_dir})
+configure_package_config_file(cmake/mrtaConfig.cmake.in ${PROJECT_BINARY_DIR}/mrtaConfig.cmake
+                              INSTALL_DESTINATION ${mrta_package_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mrtaConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mrtaConfig.cmake ${PROJECT_BINARY_DIR}/mrtaConfigVersion.cmake
+        DESTINATION ${mrta_package_dir})

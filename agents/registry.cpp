@@ -3,7 +3,7 @@
 // static library that nothing references, and with it such a registration.
 #include "agents/registry.hpp"
 
-#include <array>
+#include <vector>
 
 #include "env/error.hpp"
 #include "env/features.hpp"
@@ -24,22 +24,38 @@ MRTA_AGENTS(MRTA_DECLARE_AGENT)
 namespace {
 
 #define MRTA_AGENT_ADDRESS(spec) &spec,
-const std::array registry{MRTA_AGENTS(MRTA_AGENT_ADDRESS)};
+// The built-in agents, then the ones registered at run time.
+std::vector<const AgentSpec*>& registry() {
+  static std::vector<const AgentSpec*> specs{MRTA_AGENTS(MRTA_AGENT_ADDRESS)};
+  return specs;
+}
+
+const AgentSpec* find_spec(std::string_view name) {
+  for (const AgentSpec* spec : registry())
+    if (spec->name == name) return spec;
+  return nullptr;
+}
 
 }  // namespace
 
 const AgentSpec& agent_spec(std::string_view name) {
-  for (const AgentSpec* spec : registry)
-    if (spec->name == name) return *spec;
+  if (const AgentSpec* spec = find_spec(name)) return *spec;
   std::string known;
-  for (const AgentSpec* spec : registry) known += (known.empty() ? "" : ", ") + std::string(spec->name);
+  for (const AgentSpec* spec : registry()) known += (known.empty() ? "" : ", ") + std::string(spec->name);
   throw Error("unknown agent '" + std::string(name) + "' (known: " + known + ")");
 }
 
 std::vector<std::string> agent_names() {
   std::vector<std::string> names;
-  for (const AgentSpec* spec : registry) names.emplace_back(spec->name);
+  for (const AgentSpec* spec : registry()) names.emplace_back(spec->name);
   return names;
+}
+
+void register_agent(const AgentSpec& spec) {
+  if (spec.name.empty()) throw Error("register_agent: an agent needs a name");
+  if (spec.make == nullptr) throw Error("register_agent: agent '" + std::string(spec.name) + "' has no make function");
+  if (find_spec(spec.name)) throw Error("register_agent: an agent named '" + std::string(spec.name) + "' exists already");
+  registry().push_back(&spec);
 }
 
 std::unique_ptr<Agent> make_agent(std::string_view name, const AgentDims& dims, const AgentOptions& options,

@@ -48,4 +48,11 @@ std::unique_ptr<Agent> make_agent(std::string_view name, const AgentDims& dims, 
 std::vector<std::string> agent_names();             // in registration order
 const AgentSpec& agent_spec(std::string_view name);  // unknown name: as make_agent
 
+// Adds an agent defined outside mrta (a program linking mrta::mrta), after the
+// built-in ones; from then on it trains, checkpoints and solves by name like
+// them. The spec and what it points to (name, summary, options) must outlive
+// every use, e.g. be static. Call before any thread uses the registry. An
+// empty or taken name, or a spec without `make`: mrta::Error.
+void register_agent(const AgentSpec& spec);
+
 }  // namespace mrta

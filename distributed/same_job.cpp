@@ -46,11 +46,15 @@ std::string fnv1a_hex(std::string_view bytes) {
 }
 
 std::string build_fingerprint() {
-  std::ifstream in("/proc/self/exe", std::ios::binary);
-  if (!in) return "unknown";
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return fnv1a_hex(bytes.view());
+  // Once per process: the executable does not change under it, and hashing it takes a while.
+  static const std::string fingerprint = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return std::string("unknown");
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return fnv1a_hex(bytes.view());
+  }();
+  return fingerprint;
 }
 
 }  // namespace mrta::distributed

@@ -15,7 +15,7 @@ namespace mrta::distributed {
 // mrta::Error naming the rank and its first differing line.
 void check_same_job(Communicator& comm, std::string_view what, const std::string& description);
 
-// A fingerprint of the running executable (FNV-1a of /proc/self/exe, hex), so
+// A fingerprint of the running executable (FNV-1a of /proc/self/exe, hex, hashed once), so
 // ranks started from different builds are told apart; "unknown" where the file cannot be read.
 std::string build_fingerprint();
 

@@ -105,6 +105,13 @@ bool fits_problem(const Agent& agent, const ProblemDef& problem, int waypoints) 
 
 std::filesystem::path default_models_dir() {
   if (const char* env = std::getenv("MRTA_MODELS"); env && *env) return env;
+  // Installed (`cmake --install`), <prefix>/bin/mrta finds <prefix>/share/mrta/models, wherever the prefix is.
+  std::error_code error;
+  const auto program = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const auto installed = program.parent_path().parent_path() / "share" / "mrta" / "models";
+    if (std::filesystem::is_directory(installed, error)) return installed;
+  }
   return MRTA_DEFAULT_MODELS;
 }
 

@@ -71,7 +71,8 @@ std::unique_ptr<Agent> resolve_agent(const std::string& spec, const std::filesys
 // --force: its K (a fixed-K agent), and its training record's depot kind and K range.
 bool fits_problem(const Agent& agent, const ProblemDef& problem, int waypoints);
 
-// MRTA_MODELS if set, else the models/ folder of the source tree this was built from.
+// MRTA_MODELS if set; else, for an installed program, share/mrta/models beside
+// its bin/ folder; else the models/ folder of the source tree this was built from.
 std::filesystem::path default_models_dir();
 
 // The shipped models in `models_dir` (*.agent), sorted by name.

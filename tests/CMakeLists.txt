@@ -14,3 +14,12 @@ target_compile_definitions(mrta_tests PRIVATE
   MRTA_CLI_PATH="$<TARGET_FILE:mrta>")
 add_dependencies(mrta_tests mrta)
 gtest_discover_tests(mrta_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The installed package from outside the tree (tests/consumer). Not under the
+# sanitizers: the consumer would need their runtime too.
+if(NOT MRTA_SANITIZE)
+  add_test(NAME install.consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -DWORK=${PROJECT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
+  set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
+endif()

@@ -79,3 +79,25 @@ TEST(AgentRegistry, EveryAgentBuildsWithItsDefaultsAndRecordsThem) {
 }
 
 }  // namespace mrta
+
+namespace mrta {
+
+TEST(AgentRegistry, AnAgentRegisteredAtRunTimeIsMadeByNameLikeTheBuiltInOnes) {
+  // The linear agent's spec under another name stands in for an agent defined outside mrta.
+  static const AgentSpec copy = [] {
+    AgentSpec spec = agent_spec("linear");
+    spec.name = "linear-registered-by-a-test";
+    return spec;
+  }();
+  register_agent(copy);
+  const auto names = agent_names();
+  EXPECT_EQ(names.back(), "linear-registered-by-a-test");
+  const auto agent = make_agent("linear-registered-by-a-test", {2, 3}, {}, 7);
+  EXPECT_EQ(agent->dims().robots, 3);
+  EXPECT_NE(test::error_of([] { register_agent(copy); }).find("exists already"), std::string::npos);
+  EXPECT_NE(test::error_of([] { register_agent(AgentSpec{}); }).find("needs a name"), std::string::npos);
+  static const AgentSpec no_make{"no-make", "an agent without a make function", {}, nullptr};
+  EXPECT_NE(test::error_of([] { register_agent(no_make); }).find("no make function"), std::string::npos);
+}
+
+}  // namespace mrta

@@ -19,12 +19,15 @@ std::string mpirun(int ranks) {
   return "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " + test::cli_path();
 }
 
-void skip_without_mpi() {
+// Why these tests cannot run here, or "" when they can.
+std::string without_mpi() {
 #ifndef MRTA_MPI
-  GTEST_SKIP() << "mrta was built without MPI (MRTA_MPI=OFF)";
+  return "mrta was built without MPI (MRTA_MPI=OFF)";
+#else
+  return std::system("command -v mpirun >/dev/null 2>&1") == 0 ? "" : "mpirun is not installed";
 #endif
-  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun is not installed";
 }
+
 
 std::string read(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -68,7 +71,7 @@ const std::string train_args =
 const std::string one_thread = " --threads 1";
 
 TEST(MpiRuns, TrainingOnTwoAndThreeRanksIsThePlainRunBitForBit) {
-  skip_without_mpi();
+  if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = test::scratch_dir("mpi-train");
   ASSERT_EQ(test::run_cli(train_args + one_thread + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
   for (int ranks : {2, 3}) {
@@ -85,7 +88,7 @@ TEST(MpiRuns, TrainingOnTwoAndThreeRanksIsThePlainRunBitForBit) {
 }
 
 TEST(MpiRuns, AResumeOnAnotherNumberOfRanksContinuesThePlainRun) {
-  skip_without_mpi();
+  if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = test::scratch_dir("mpi-resume");
   ASSERT_EQ(test::run_cli(train_args + one_thread + " --steps 4 --out '" + (dir / "plain").string() + "'").exit_code, 0);
   const std::string out = " --out '" + (dir / "run").string() + "'";
@@ -97,7 +100,7 @@ TEST(MpiRuns, AResumeOnAnotherNumberOfRanksContinuesThePlainRun) {
 }
 
 TEST(MpiRuns, AQuickBenchOnTwoRanksWritesThePlainRunsTable) {
-  skip_without_mpi();
+  if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = test::scratch_dir("mpi-bench");
   const std::string args = " bench dan --quick --threads 1 --quiet --out '";
   ASSERT_EQ(test::run_cli(args + (dir / "plain").string() + "'").exit_code, 0);
@@ -109,7 +112,7 @@ TEST(MpiRuns, AQuickBenchOnTwoRanksWritesThePlainRunsTable) {
 }
 
 TEST(MpiRuns, ARankWithABadInputEndsTheJobWithExitCodeTwoAndItsMessage) {
-  skip_without_mpi();
+  if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = test::scratch_dir("mpi-fail");
   const std::string good = test::cli_path() + train_args + one_thread + " --steps 2 --out '" + (dir / "run").string() + "'";
   // Rank 1 alone is given a file that is not there (MPMD: one command line per rank).
@@ -122,14 +125,14 @@ TEST(MpiRuns, ARankWithABadInputEndsTheJobWithExitCodeTwoAndItsMessage) {
 }
 
 TEST(MpiRuns, AfterARankIsKilledTheLatestCheckpointResumesToThePlainRun) {
-  skip_without_mpi();
+  if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = test::scratch_dir("mpi-kill");
   const fs::path run = dir / "killed-run";
   // Long enough that the job is still running when rank 1 is killed after the first checkpoints.
   const std::string job = mpirun(2) + train_args + one_thread + " --steps 100000 --out '" + run.string() + "'";
-  const auto killed = test::run_shell("(" + job + ") & job=$!; until [ -f '" + (run / "checkpoints" / "step-0000004.agent").string() +
-                                      "' ]; do sleep 0.05; done; pkill -KILL -n -f -- '--out " + run.string() +
-                                      "'; wait $job");
+  const auto killed = test::run_shell("tries=0; (" + job + ") & job=$!; until [ -f '" + (run / "checkpoints" / "step-0000004.agent").string() +
+                                      "' ]; do sleep 0.05; tries=$((tries + 1)); [ $tries -lt 1200 ] || break; done; "
+                                      "pkill -KILL -n -f -- '--out " + run.string() + "'; wait $job");
   EXPECT_NE(killed.exit_code, 0) << "mpirun ends the job when a rank dies";
   const std::string latest = read(run / "checkpoints" / "latest.json");
   const auto at = latest.find("\"step\":");
@@ -147,7 +150,7 @@ TEST(MpiRuns, AfterARankIsKilledTheLatestCheckpointResumesToThePlainRun) {
 }
 
 TEST(MpiRuns, RanksStartedWithDifferentSettingsAreAnError) {
-  skip_without_mpi();
+  if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = test::scratch_dir("mpi-mismatch");
   const std::string good = test::cli_path() + train_args + one_thread + " --steps 2 --out '" + (dir / "run").string() + "'";
   const auto result = test::run_shell("mpirun --allow-run-as-root --oversubscribe -np 1 " + good + " : -np 1 " + good +
@@ -157,7 +160,7 @@ TEST(MpiRuns, RanksStartedWithDifferentSettingsAreAnError) {
 }
 
 TEST(MpiRuns, CommandsThatRunOnOneProcessRefuseToSpread) {
-  skip_without_mpi();
+  if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const auto result = test::run_shell(mpirun(2) + " solve --random 10 --robots 2");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("mrta solve runs on one process"), std::string::npos) << result.err;
