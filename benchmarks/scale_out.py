@@ -34,8 +34,8 @@ PRESETS = {
 def run(mrta, ranks, args, steps, folder):
     command = [mrta, "train", *args, "--steps", str(steps), "--threads", "1", "--validate-every", str(steps),
                "--validation-size", "8", "--checkpoint-every", str(steps), "--quiet", "--out", folder]
-    if ranks > 1:
-        command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), *command]
+    # -np 1 too: under mpirun a job of one rank runs the plain path (no MPI is initialised).
+    command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), *command]
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     with open(os.path.join(folder, "metrics.csv")) as f:
         rates = [float(row["steps_per_second"]) for row in csv.DictReader(f)]
@@ -54,6 +54,7 @@ def main():
     parser.add_argument("--steps", type=int, default=60)
     parser.add_argument("--warmup", type=int, default=10, help="first steps left out of the median")
     parser.add_argument("--out", default="bench-results")
+    parser.add_argument("--extra", nargs=argparse.REMAINDER, default=[], help="more mrta train flags, e.g. --gradient-chunk 4")
     options = parser.parse_args()
 
     results = []
@@ -64,7 +65,7 @@ def main():
             print(f"scale-out {options.preset}: {ranks} rank(s) ({options.ranks.index(ranks) + 1}/{total})",
                   file=sys.stderr)
             folder = os.path.join(scratch, str(ranks))
-            rates, exchange = run(options.mrta, ranks, PRESETS[options.preset], options.steps, folder)
+            rates, exchange = run(options.mrta, ranks, PRESETS[options.preset] + options.extra, options.steps, folder)
             seconds = [1.0 / r for r in rates[options.warmup:]]
             results.append({"ranks": ranks, "median_step_seconds": statistics.median(seconds),
                             "steps_per_second": 1.0 / statistics.median(seconds), "exchange": exchange})
@@ -75,8 +76,8 @@ def main():
     lines = [f"# mrta train on MPI ranks: {options.preset}",
              "",
              f"- command: `benchmarks/scale_out.py --preset {options.preset} --ranks {' '.join(map(str, options.ranks))} "
-             f"--steps {options.steps}`",
-             f"- job: `mrta train {' '.join(PRESETS[options.preset])} --threads 1` per rank; median over steps "
+             f"--steps {options.steps}{' --extra ' + ' '.join(options.extra) if options.extra else ''}`",
+             f"- job: `mrta train {' '.join(PRESETS[options.preset] + options.extra)} --threads 1` per rank; median over steps "
              f"{options.warmup + 1}..{options.steps}",
              "",
              "| ranks | steps/s | vs first | bytes received per step | in collectives per step |",

@@ -24,56 +24,74 @@ std::string describe_failures(const std::vector<std::pair<int, std::string>>& fa
   return text;
 }
 
+std::span<const char> bytes_of(std::string_view text) { return {text.data(), text.size()}; }
+
 }  // namespace
 
-std::vector<Communicator::Contribution> Communicator::checked_exchange(bool failed, std::string_view bytes) {
+std::string Communicator::failures(const std::vector<char>& bytes) const {
+  std::vector<std::pair<int, std::string>> failed;
+  std::int64_t at = 0;
+  for (std::size_t r = 0; r < headers_.size(); ++r) {
+    if (headers_[r].failed)
+      failed.emplace_back(static_cast<int>(r), std::string(bytes.data() + at, static_cast<std::size_t>(headers_[r].bytes)));
+    at += headers_[r].bytes;
+  }
+  return failed.empty() ? "" : describe_failures(failed, size());
+}
+
+const std::vector<Communicator::Header>& Communicator::checked_exchange(std::span<const char> mine, bool failing,
+                                                                        std::vector<char>& out) {
   if (over_) throw Error("distributed: an exchange after the job failed or finished");
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Contribution> all = exchange_contributions(failed, bytes);
+  exchange_headers({failing ? 1 : 0, static_cast<std::int64_t>(mine.size())}, headers_);
+  std::int64_t total = 0;
+  bool failed = false;
+  for (const Header& h : headers_) {
+    total += h.bytes;
+    failed = failed || h.failed != 0;
+  }
+  out.resize(static_cast<std::size_t>(total));
+  exchange_bytes(mine, headers_, out.data());
   stats_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++stats_.exchanges;
-  stats_.bytes_sent += static_cast<std::int64_t>(bytes.size());
-  for (const auto& c : all) stats_.bytes_received += static_cast<std::int64_t>(c.bytes.size());
-  return all;
+  stats_.bytes_sent += static_cast<std::int64_t>(mine.size());
+  stats_.bytes_received += total;
+  if (failed && !failing) {
+    over_ = true;
+    throw PeerFailure(failures(out));
+  }
+  return headers_;
 }
 
 std::vector<std::string> Communicator::exchange(std::string_view mine) {
-  std::vector<Contribution> all = checked_exchange(false, mine);
-  std::vector<std::pair<int, std::string>> failures;
-  for (std::size_t r = 0; r < all.size(); ++r)
-    if (all[r].failed) failures.emplace_back(static_cast<int>(r), all[r].bytes);
-  if (!failures.empty()) {
-    over_ = true;
-    throw PeerFailure(describe_failures(failures, size()));
+  checked_exchange(bytes_of(mine), false, bytes_);
+  std::vector<std::string> all;
+  std::int64_t at = 0;
+  for (const Header& h : headers_) {
+    all.emplace_back(bytes_.data() + at, static_cast<std::size_t>(h.bytes));
+    at += h.bytes;
   }
-  std::vector<std::string> bytes;
-  bytes.reserve(all.size());
-  for (auto& c : all) bytes.push_back(std::move(c.bytes));
-  return bytes;
+  return all;
+}
+
+void Communicator::allgather(std::span<const double> mine, std::vector<double>& all) {
+  checked_exchange({reinterpret_cast<const char*>(mine.data()), mine.size_bytes()}, false, bytes_);
+  // Through bytes_, which keeps its storage: the doubles land where the caller's vector already has room.
+  all.resize(bytes_.size() / sizeof(double));
+  std::memcpy(all.data(), bytes_.data(), bytes_.size());
 }
 
 std::vector<double> Communicator::allgather(std::span<const double> mine) {
-  const std::vector<std::string> all =
-      exchange(std::string_view(reinterpret_cast<const char*>(mine.data()), mine.size_bytes()));
-  std::size_t count = 0;
-  for (const auto& bytes : all) count += bytes.size() / sizeof(double);
-  std::vector<double> values(count);
-  std::size_t at = 0;
-  for (const auto& bytes : all) {
-    std::memcpy(values.data() + at, bytes.data(), bytes.size());
-    at += bytes.size() / sizeof(double);
-  }
-  return values;
+  std::vector<double> all;
+  allgather(mine, all);
+  return all;
 }
 
 std::string Communicator::fail(std::string_view message) {
   if (over_ || size() == 1) return "";  // alone, the caller's own report is the whole story
-  const std::vector<Contribution> all = checked_exchange(true, message);
+  checked_exchange(bytes_of(message), true, bytes_);
   over_ = true;
-  std::vector<std::pair<int, std::string>> failures;
-  for (std::size_t r = 0; r < all.size(); ++r)
-    if (all[r].failed) failures.emplace_back(static_cast<int>(r), all[r].bytes);
-  return describe_failures(failures, size());
+  return failures(bytes_);
 }
 
 void Communicator::finish() {

@@ -11,6 +11,7 @@
 // exchange is heard too.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -44,7 +45,10 @@ class Communicator {
 
   // Collective: every rank's bytes, in rank order. PeerFailure if any rank failed.
   std::vector<std::string> exchange(std::string_view mine);
-  // Collective: every rank's doubles, concatenated in rank order (any count per rank).
+  // Collective: every rank's doubles, concatenated in rank order (any count per
+  // rank), into `all`, whose storage is reused from call to call (a training
+  // step's gradients are megabytes: no new pages each step).
+  void allgather(std::span<const double> mine, std::vector<double>& all);
   std::vector<double> allgather(std::span<const double> mine);
   // This rank failed with `message`: tells the others at their next exchange
   // and returns every failure met there, this one included ("" when alone:
@@ -56,17 +60,25 @@ class Communicator {
 
   const ExchangeStats& stats() const { return stats_; }
 
- protected:
-  struct Contribution {
-    bool failed = false;
-    std::string bytes;
+  // What each rank says before its bytes: whether it failed (its bytes are
+  // then its message) and how many bytes it sends.
+  struct Header {
+    std::int64_t failed = 0, bytes = 0;
   };
-  // One exchange in the engine: every rank's (failed, bytes), in rank order.
-  virtual std::vector<Contribution> exchange_contributions(bool failed, std::string_view bytes) = 0;
+
+ protected:
+  // The engine's two collectives: every rank's header, in rank order; then
+  // every rank's bytes, concatenated in rank order into `out` (sized by the headers).
+  virtual void exchange_headers(const Header& mine, std::vector<Header>& all) = 0;
+  virtual void exchange_bytes(std::span<const char> mine, const std::vector<Header>& all, char* out) = 0;
 
  private:
-  std::vector<Contribution> checked_exchange(bool failed, std::string_view bytes);
+  // One exchange into `out` (resized); the headers say who sent what. Throws PeerFailure on a failure but `failing`.
+  const std::vector<Header>& checked_exchange(std::span<const char> mine, bool failing, std::vector<char>& out);
+  std::string failures(const std::vector<char>& bytes) const;  // the failed ranks' messages in `bytes`
   ExchangeStats stats_;
+  std::vector<Header> headers_;
+  std::vector<char> bytes_;
   bool over_ = false;  // failed or finished: no more exchanges
 };
 
@@ -77,8 +89,9 @@ class SoloCommunicator final : public Communicator {
   int size() const override { return 1; }
 
  protected:
-  std::vector<Contribution> exchange_contributions(bool failed, std::string_view bytes) override {
-    return {{failed, std::string(bytes)}};
+  void exchange_headers(const Header& mine, std::vector<Header>& all) override { all.assign(1, mine); }
+  void exchange_bytes(std::span<const char> mine, const std::vector<Header>&, char* out) override {
+    std::copy(mine.begin(), mine.end(), out);
   }
 };
 

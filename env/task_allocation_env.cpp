@@ -84,6 +84,7 @@ void TaskAllocationEnv::load(std::vector<Instance> instances, const std::vector<
   observation_.info.scales.resize(m_count);
   distances_.resize(m_count);
   graphs_.resize(m_count);
+  graph_built_.assign(m_count, 0);  // built when first needed: a rank of a spread job plans only its share
 
   allocatable_rows_.clear();
   for (int i = 0; i < n; ++i)
@@ -108,10 +109,21 @@ void TaskAllocationEnv::load(std::vector<Instance> instances, const std::vector<
       nodes.bottomRows(k) = docks;
     }
     distances_[m] = def_.sites ? site_distances(*def_.sites, chosen[m], with_starts) : DistanceMatrix(nodes);
-    Points allocatable(static_cast<Eigen::Index>(allocatable_rows_.size()), 2);
-    for (std::size_t r = 0; r < allocatable_rows_.size(); ++r) allocatable.row(r) = unit.row(allocatable_rows_[r]);
-    graphs_[m] = knn_graph(allocatable, def_.kappa, def_.weighting);
   });
+}
+
+void TaskAllocationEnv::build_graph(int m) const {
+  if (graph_built_[m]) return;
+  const auto unit = observation_.waypoints.instance(m);
+  Points allocatable(static_cast<Eigen::Index>(allocatable_rows_.size()), 2);
+  for (std::size_t r = 0; r < allocatable_rows_.size(); ++r) allocatable.row(r) = unit.row(allocatable_rows_[r]);
+  graphs_[m] = knn_graph(allocatable, def_.kappa, def_.weighting);
+  graph_built_[m] = 1;
+}
+
+const KnnGraph& TaskAllocationEnv::graph(int m) const {
+  build_graph(m);
+  return graphs_[m];
 }
 
 const Observation& TaskAllocationEnv::reset(std::uint64_t seed, const ResetOptions& options) {
@@ -190,6 +202,7 @@ const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch*
   result_.terminated.assign(rows, true);
   assignment_scratch_.resize(rows);
 
+  pool_->run(instances.count, [&](int i, int) { build_graph(instances.first + i); });
   const std::uint64_t step_seed = derive_seed(observation_.info.seed, steps_++);
   pool_->run(planned_rows, [&](int row, int worker) {
     const int r = first_row + row, m = r / samples;

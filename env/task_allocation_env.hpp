@@ -122,7 +122,8 @@ class TaskAllocationEnv {
   const DistanceMatrix& distances(int m) const { return distances_[m]; }
   // κ-NN graph over instance m's allocatable waypoints (a shared depot excluded),
   // in the order of allocatable_rows().
-  const KnnGraph& graph(int m) const { return graphs_[m]; }
+  // Built on first use (not thread-safe: call it from one thread at a time).
+  const KnnGraph& graph(int m) const;
   const std::vector<int>& allocatable_rows() const { return allocatable_rows_; }
 
  private:
@@ -141,7 +142,9 @@ class TaskAllocationEnv {
   std::vector<Instance> fixed_;
   Observation observation_;
   std::vector<DistanceMatrix> distances_;
-  std::vector<KnnGraph> graphs_;
+  void build_graph(int m) const;     // graphs_[m], unless built since the last reset
+  mutable std::vector<KnnGraph> graphs_;
+  mutable std::vector<char> graph_built_;
   std::vector<int> allocatable_rows_;
   std::unique_ptr<WorkerPool> pool_;  // behind a pointer: the env stays movable
   std::vector<Router> routers_;       // one per worker thread

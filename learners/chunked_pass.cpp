@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "agents/registry.hpp"
 #include "env/error.hpp"
 
 namespace mrta {
@@ -12,8 +13,8 @@ void slice_instances(const Batch& batch, int first, int count, Batch& out) {
   out.data = batch.data.middleRows(static_cast<Eigen::Index>(first) * batch.n, static_cast<Eigen::Index>(count) * batch.n);
 }
 
-ChunkedPass::ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm)
-    : agent_(agent), chunk_(chunk), comm_(comm) {
+ChunkedPass::ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm, WorkerPool* workers)
+    : agent_(agent), chunk_(chunk), comm_(comm), workers_(workers) {
   if (chunk < 1) throw Error("gradient chunks must hold at least 1 instance (got " + std::to_string(chunk) + ")");
 }
 
@@ -25,15 +26,30 @@ distributed::Share ChunkedPass::owned_instances(int instances) const {
   return {first, last - first};
 }
 
-const Batch& ChunkedPass::forward_chunk(int c) {
+const Batch& ChunkedPass::forward_chunk(Agent& agent, int c) {
   const int first = c * chunk_, count = std::min(chunk_, features_.m - first);
   slice_instances(features_, first, count, chunk_features_);
   slice_instances(robots_, first, count, chunk_robots_);
-  live_chunk_ = c;
-  return agent_.forward(chunk_features_, chunk_robots_);
+  if (&agent == &agent_) live_chunk_ = c;
+  return agent.forward(chunk_features_, chunk_robots_);
 }
 
-const Batch& ChunkedPass::forward(const Batch& features, const Batch& robots) {
+bool ChunkedPass::use_replicas(int chunks) {
+  // Parameters and gradients of each replica (their activations are what the one agent would hold anyway).
+  if (static_cast<std::size_t>(chunks) * agent_.parameter_count() * 2 * sizeof(double) > replica_budget_bytes) return false;
+  while (static_cast<int>(replicas_.size()) < chunks) {
+    replicas_.push_back(make_agent(agent_.name(), agent_.dims(), agent_.options()));
+    replicas_.back()->set_workers(workers_);
+  }
+  const auto from = agent_.parameters();
+  for (int i = 0; i < chunks; ++i) {
+    const auto to = replicas_[static_cast<std::size_t>(i)]->parameters();
+    for (std::size_t p = 0; p < from.size(); ++p) *to[p].value = *from[p].value;
+  }
+  return true;
+}
+
+const Batch& ChunkedPass::forward(const Batch& features, const Batch& robots, bool for_backward) {
   features_ = features;
   robots_ = robots;
   live_chunk_ = -1;
@@ -42,8 +58,9 @@ const Batch& ChunkedPass::forward(const Batch& features, const Batch& robots) {
     logits_ = Batch(features.m, features.n, robots.n);
   logits_.data.setZero();
   const distributed::Share mine = distributed::share_of(chunks(features.m), comm_.rank(), comm_.size());
+  replicated_ = for_backward && use_replicas(mine.count);
   for (int c = mine.begin; c < mine.end(); ++c) {
-    const Batch& out = forward_chunk(c);
+    const Batch& out = forward_chunk(replicated_ ? *replicas_[static_cast<std::size_t>(c - mine.begin)] : agent_, c);
     logits_.data.middleRows(static_cast<Eigen::Index>(c) * chunk_ * features.n, out.data.rows()) = out.data;
   }
   return logits_;
@@ -57,20 +74,22 @@ void ChunkedPass::backward(const Batch& dlogits) {
   const auto params = agent_.parameters();
   const auto size = static_cast<Eigen::Index>(agent_.parameter_count());
   gradients_.resize(static_cast<std::size_t>(mine.count * size));
-  // The live chunk first: the agent still holds its activations, so one forward is saved.
+  // Without replicas, the live chunk first: the agent still holds its activations, so one forward is saved.
   for (int c = mine.end() - 1; c >= mine.begin; --c) {
-    if (c != live_chunk_) forward_chunk(c);
+    Agent& runner = replicated_ ? *replicas_[static_cast<std::size_t>(c - mine.begin)] : agent_;
+    if (!replicated_ && c != live_chunk_) forward_chunk(agent_, c);
     const int first = c * chunk_, count = std::min(chunk_, features_.m - first);
     slice_instances(dlogits, first, count, chunk_dlogits_);
-    agent_.zero_grad();
-    agent_.backward(chunk_dlogits_);
+    runner.zero_grad();
+    runner.backward(chunk_dlogits_);
     Eigen::Index at = (c - mine.begin) * size;
-    for (const ParamRef& p : params) {
+    for (const ParamRef& p : runner.parameters()) {
       std::copy_n(p.grad->data(), p.grad->size(), gradients_.data() + at);
       at += p.grad->size();
     }
   }
-  const std::vector<double> all = comm_.allgather(gradients_);
+  std::vector<double>& all = all_gradients_;
+  comm_.allgather(gradients_, all);
   if (static_cast<Eigen::Index>(all.size()) != all_chunks * size)
     throw Error("chunked backward: the ranks' gradients do not add up to " + std::to_string(all_chunks) + " chunks");
   // The sum in chunk order, whichever rank computed which chunk.

@@ -9,8 +9,16 @@
 // the optimiser's step, are the same bits on 1, 2 or 4 ranks (and on any number
 // of threads, agents/row_tasks.hpp). Per step each rank receives every chunk's
 // gradient: chunks × parameters × 8 bytes.
+//
+// An agent holds the activations of its last forward only, so a training
+// forward runs each of the rank's chunks on a replica of the agent (the same
+// weights, copied in before each forward) that keeps them for its backward.
+// Where replicas would take more than replica_budget_bytes, one agent runs
+// every chunk and the backward runs each chunk's forward again: the same bits,
+// about one forward more per step.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "agents/agent.hpp"
@@ -22,8 +30,11 @@ namespace mrta {
 
 class ChunkedPass {
  public:
-  // chunk >= 1 instances per chunk. The agent and communicator must outlive the pass.
-  ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm);
+  static constexpr std::size_t replica_budget_bytes = 512u << 20;
+
+  // chunk >= 1 instances per chunk. The agent, communicator and workers (the
+  // replicas' threads; may be null) must outlive the pass.
+  ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm, WorkerPool* workers = nullptr);
 
   // Chunks of a batch of `instances`, and the instances this rank takes: its chunks' instances.
   int chunks(int instances) const;
@@ -31,7 +42,8 @@ class ChunkedPass {
 
   // features (M, N, F), robots (M, K, G) -> logits (M, N, K) of this rank's
   // instances; the other instances' rows are zero. Valid until the next call.
-  const Batch& forward(const Batch& features, const Batch& robots);
+  // for_backward: a backward follows (training); else the chunks run on the agent alone (validation).
+  const Batch& forward(const Batch& features, const Batch& robots, bool for_backward = true);
   // dlogits (M, N, K) for the last forward (only this rank's rows are read):
   // collective. Leaves in the agent's gradients the sum over all chunks of all
   // ranks, in chunk order (any gradient there before is replaced).
@@ -40,16 +52,21 @@ class ChunkedPass {
   int chunk() const { return chunk_; }
 
  private:
-  const Batch& forward_chunk(int c);  // the agent's forward of chunk c of the last batch
+  const Batch& forward_chunk(Agent& agent, int c);  // agent's forward of chunk c of the last batch
+  bool use_replicas(int chunks);                    // makes them, with the agent's weights
 
   Agent& agent_;
   int chunk_;
   distributed::Communicator& comm_;
+  WorkerPool* workers_;
+  std::vector<std::unique_ptr<Agent>> replicas_;  // replicas_[i] runs the rank's i-th chunk
+  bool replicated_ = false;                       // the last forward ran on the replicas
   Batch features_, robots_;  // the last forward's inputs (the whole batch)
   Batch logits_;
   Batch chunk_features_, chunk_robots_, chunk_dlogits_;
   int live_chunk_ = -1;  // the chunk whose activations the agent holds
-  std::vector<double> gradients_;  // this rank's chunks' gradients, chunk after chunk
+  std::vector<double> gradients_;      // this rank's chunks' gradients, chunk after chunk
+  std::vector<double> all_gradients_;  // every chunk's, gathered (kept: megabytes each step)
 };
 
 // Instances [first, first + count) of a batch, as a batch of their own.

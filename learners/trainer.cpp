@@ -415,7 +415,7 @@ Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, di
       trained_for_(record_of(def_)),
       sites_(site_pool_of(def_, agent_workers_, map_progress)),
       env_(env_def(def_, def_.batch, sites_, agent_->waypoint_layout(), def_.distribution)),
-      pass_(*agent_, def_.gradient_chunk > 0 ? def_.gradient_chunk : def_.batch, job) {
+      pass_(*agent_, def_.gradient_chunk > 0 ? def_.gradient_chunk : def_.batch, job, &agent_workers_) {
   // The job's first exchange: a rank that failed above is heard here, and ranks set up differently are an error.
   if (job_.size() > 1) {
     distributed::check_same_job(job_, "build and training config", job_description(def_));
@@ -605,7 +605,7 @@ Evaluation Trainer::validate() {
   std::vector<Evaluation> per_cell;
   const Evaluation mean = evaluate_cells(
       [&](TaskAllocationEnv&, const Observation& obs, Labels& labels, distributed::Share) {
-        policy_.set_logits(pass_.forward(obs.features, obs.robots));
+        policy_.set_logits(pass_.forward(obs.features, obs.robots, false));
         policy_.greedy(labels);  // the other ranks' rows are argmaxes of zero logits, and not planned here
       },
       &per_cell);

@@ -3,6 +3,8 @@
 // bytes per exchange. Only the thread that made it calls MPI (MPI_THREAD_FUNNELED).
 #pragma once
 
+#include <vector>
+
 #include "distributed/communicator.hpp"
 
 namespace mrta::distributed {
@@ -19,10 +21,12 @@ class MpiCommunicator final : public Communicator {
   int size() const override { return size_; }
 
  protected:
-  std::vector<Contribution> exchange_contributions(bool failed, std::string_view bytes) override;
+  void exchange_headers(const Header& mine, std::vector<Header>& all) override;
+  void exchange_bytes(std::span<const char> mine, const std::vector<Header>& all, char* out) override;
 
  private:
   int rank_ = 0, size_ = 1;
+  std::vector<int> counts_, offsets_;  // MPI_Allgatherv's, per rank
 };
 
 }  // namespace mrta::distributed

@@ -17,22 +17,27 @@ namespace mrta::test {
 
 class ThreadTeam {
  public:
-  explicit ThreadTeam(int ranks) : slots_(static_cast<std::size_t>(ranks)), barrier_(ranks) {}
+  explicit ThreadTeam(int ranks)
+      : headers_(static_cast<std::size_t>(ranks)), bytes_(static_cast<std::size_t>(ranks)), barrier_(ranks) {}
 
   class Rank final : public distributed::Communicator {
    public:
     Rank(ThreadTeam& team, int rank) : team_(team), rank_(rank) {}
     int rank() const override { return rank_; }
-    int size() const override { return static_cast<int>(team_.slots_.size()); }
+    int size() const override { return static_cast<int>(team_.headers_.size()); }
 
    protected:
-    std::vector<Contribution> exchange_contributions(bool failed, std::string_view bytes) override {
-      team_.slots_[static_cast<std::size_t>(rank_)] = {failed, std::string(bytes)};
-      team_.barrier_.arrive_and_wait();  // every slot written
-      std::vector<Contribution> all;
-      for (const auto& [f, b] : team_.slots_) all.push_back({f, b});
-      team_.barrier_.arrive_and_wait();  // every slot read before the next exchange writes
-      return all;
+    void exchange_headers(const Header& mine, std::vector<Header>& all) override {
+      team_.headers_[static_cast<std::size_t>(rank_)] = mine;
+      team_.barrier_.arrive_and_wait();  // every header written
+      all = team_.headers_;
+      team_.barrier_.arrive_and_wait();  // every header read before the bytes' turn
+    }
+    void exchange_bytes(std::span<const char> mine, const std::vector<Header>&, char* out) override {
+      team_.bytes_[static_cast<std::size_t>(rank_)] = mine;
+      team_.barrier_.arrive_and_wait();  // every rank's bytes in view
+      for (const auto& bytes : team_.bytes_) out = std::copy(bytes.begin(), bytes.end(), out);
+      team_.barrier_.arrive_and_wait();  // every copy done before a rank's buffer changes
     }
 
    private:
@@ -41,7 +46,9 @@ class ThreadTeam {
   };
 
  private:
-  std::vector<std::pair<bool, std::string>> slots_;
+  using Header = distributed::Communicator::Header;
+  std::vector<Header> headers_;
+  std::vector<std::span<const char>> bytes_;  // each rank's own buffer, read in place
   std::barrier<> barrier_;
 };
 
