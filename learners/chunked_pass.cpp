@@ -13,8 +13,9 @@ void slice_instances(const Batch& batch, int first, int count, Batch& out) {
   out.data = batch.data.middleRows(static_cast<Eigen::Index>(first) * batch.n, static_cast<Eigen::Index>(count) * batch.n);
 }
 
-ChunkedPass::ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm, WorkerPool* workers)
-    : agent_(agent), chunk_(chunk), comm_(comm), workers_(workers) {
+ChunkedPass::ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm, WorkerPool* workers,
+                         std::size_t replica_budget)
+    : agent_(agent), chunk_(chunk), comm_(comm), workers_(workers), replica_budget_(replica_budget) {
   if (chunk < 1) throw Error("gradient chunks must hold at least 1 instance (got " + std::to_string(chunk) + ")");
 }
 
@@ -36,7 +37,7 @@ const Batch& ChunkedPass::forward_chunk(Agent& agent, int c) {
 
 bool ChunkedPass::use_replicas(int chunks) {
   // Parameters and gradients of each replica (their activations are what the one agent would hold anyway).
-  if (static_cast<std::size_t>(chunks) * agent_.parameter_count() * 2 * sizeof(double) > replica_budget_bytes) return false;
+  if (static_cast<std::size_t>(chunks) * agent_.parameter_count() * 2 * sizeof(double) > replica_budget_) return false;
   while (static_cast<int>(replicas_.size()) < chunks) {
     replicas_.push_back(make_agent(agent_.name(), agent_.dims(), agent_.options()));
     replicas_.back()->set_workers(workers_);

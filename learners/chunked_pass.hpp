@@ -13,7 +13,7 @@
 // An agent holds the activations of its last forward only, so a training
 // forward runs each of the rank's chunks on a replica of the agent (the same
 // weights, copied in before each forward) that keeps them for its backward.
-// Where replicas would take more than replica_budget_bytes, one agent runs
+// Where replicas would take more than a budget (512 MiB), one agent runs
 // every chunk and the backward runs each chunk's forward again: the same bits,
 // about one forward more per step.
 #pragma once
@@ -30,11 +30,12 @@ namespace mrta {
 
 class ChunkedPass {
  public:
-  static constexpr std::size_t replica_budget_bytes = 512u << 20;
+  static constexpr std::size_t default_replica_budget = std::size_t{512} << 20;  // bytes of replicas' weights and gradients
 
   // chunk >= 1 instances per chunk. The agent, communicator and workers (the
   // replicas' threads; may be null) must outlive the pass.
-  ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm, WorkerPool* workers = nullptr);
+  ChunkedPass(Agent& agent, int chunk, distributed::Communicator& comm, WorkerPool* workers = nullptr,
+              std::size_t replica_budget = default_replica_budget);
 
   // Chunks of a batch of `instances`, and the instances this rank takes: its chunks' instances.
   int chunks(int instances) const;
@@ -59,6 +60,7 @@ class ChunkedPass {
   int chunk_;
   distributed::Communicator& comm_;
   WorkerPool* workers_;
+  std::size_t replica_budget_;
   std::vector<std::unique_ptr<Agent>> replicas_;  // replicas_[i] runs the rank's i-th chunk
   bool replicated_ = false;                       // the last forward ran on the replicas
   Batch features_, robots_;  // the last forward's inputs (the whole batch)
