@@ -272,7 +272,7 @@ void add_train(CLI::App& app, distributed::Communicator& job) {
           if (!distances) distances.emplace("map distances", sites = total, stderr, quiet);
           distances->update(done, "");
         },
-        job);
+        &job);
     if (distances) distances->finish(fmt::format("for {} sites", sites));
     if (const SitePool* sites = trainer.sites(); sites && !quiet)
       std::cerr << fmt::format("map {}: {} sites, {} distances\n", sites->name, sites->size(), def.distance);

@@ -101,7 +101,8 @@ void Communicator::finish() {
 }
 
 Communicator& solo() {
-  static SoloCommunicator communicator;
+  // One per thread: a communicator keeps buffers, and plain runs on several threads must not share them.
+  thread_local SoloCommunicator communicator;
   return communicator;
 }
 

@@ -95,7 +95,8 @@ class SoloCommunicator final : public Communicator {
   }
 };
 
-// A plain, one-process run's communicator (shared; it holds no state that matters).
+// A plain, one-process run's communicator: the calling thread's own (it keeps
+// buffers), so calls made on several threads at once do not share one.
 Communicator& solo();
 
 }  // namespace mrta::distributed

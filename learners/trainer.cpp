@@ -407,15 +407,15 @@ fs::path latest_agent_checkpoint(const fs::path& dir) { return read_latest(dir).
 
 // ---------------------------------------------------------------- training
 
-Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, distributed::Communicator& job)
+Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, distributed::Communicator* job)
     : def_((check(def), std::move(def))),
-      job_(job),
+      job_(job ? *job : own_job_),
       agent_workers_(def_.threads),
       agent_(build_agent(def_)),
       trained_for_(record_of(def_)),
       sites_(site_pool_of(def_, agent_workers_, map_progress)),
       env_(env_def(def_, def_.batch, sites_, agent_->waypoint_layout(), def_.distribution)),
-      pass_(*agent_, def_.gradient_chunk > 0 ? def_.gradient_chunk : def_.batch, job, &agent_workers_) {
+      pass_(*agent_, def_.gradient_chunk > 0 ? def_.gradient_chunk : def_.batch, job_, &agent_workers_) {
   // The job's first exchange: a rank that failed above is heard here, and ranks set up differently are an error.
   if (job_.size() > 1) {
     distributed::check_same_job(job_, "build and training config", job_description(def_));

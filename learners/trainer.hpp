@@ -80,8 +80,9 @@ class Trainer {
   // Training on a map, `map_progress` hears how far its grid distances are.
   // Collective over `job`: its ranks must be given the same TrainDef (checked,
   // but for threads) and take part in every call below but the accessors.
+  // Without a job, the trainer is a job of one rank of its own.
   explicit Trainer(TrainDef def, const rollout::DistanceProgress& map_progress = {},
-                   distributed::Communicator& job = distributed::solo());
+                   distributed::Communicator* job = nullptr);
 
   // One policy update; returns its metrics row (validation left empty).
   MetricsRow train_step();
@@ -126,6 +127,7 @@ class Trainer {
   void write_validation_csv(const std::filesystem::path& dir) const;
 
   TrainDef def_;
+  distributed::SoloCommunicator own_job_;  // the job when none is given
   distributed::Communicator& job_;
   WorkerPool agent_workers_;  // the agent's forward and backward; declared first, so it outlives the agent
   std::unique_ptr<Agent> agent_;

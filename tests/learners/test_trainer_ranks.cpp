@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "distributed/thread_team.hpp"
 #include "learners/trainer.hpp"
@@ -78,7 +79,7 @@ std::string metrics_but_time(const fs::path& dir) {
 
 void train_on_ranks(int ranks, const TrainDef& def, const fs::path& dir, bool resume = false) {
   const auto outcomes = test::run_ranks(ranks, [&](distributed::Communicator& job) {
-    Trainer trainer(def, {}, job);
+    Trainer trainer(def, {}, &job);
     trainer.run(dir, resume, nullptr);
   });
   for (const auto& o : outcomes) ASSERT_EQ(o, "");
@@ -123,7 +124,7 @@ TEST(TrainerOnRanks, EveryRankCountsItsStepsAndWhatTheyExchanged) {
   const TrainDef def = ranked_def("mlp");
   const fs::path dir = test::scratch_dir("ranks-traffic") / "run";
   const auto outcomes = test::run_ranks(2, [&](distributed::Communicator& job) {
-    Trainer trainer(def, {}, job);
+    Trainer trainer(def, {}, &job);
     trainer.run(dir, false, nullptr);
     EXPECT_EQ(trainer.step_traffic().steps, 4);
     EXPECT_GT(trainer.step_traffic().exchange.bytes_received, 0);
@@ -132,10 +133,25 @@ TEST(TrainerOnRanks, EveryRankCountsItsStepsAndWhatTheyExchanged) {
   EXPECT_TRUE(fs::exists(dir / "checkpoints" / "latest.json"));
 }
 
+TEST(TrainerOnRanks, PlainTrainersOnTwoThreadsAtOnceEachTrainTheirOwnRun) {
+  // Without a job each trainer exchanges with itself only: two at once share no buffers.
+  const fs::path base = test::scratch_dir("plain-threads");
+  TrainDef first = ranked_def("mlp"), second = ranked_def("mlp");
+  second.seed = 12;
+  {
+    std::jthread a([&] { Trainer(first).run(base / "a", false, nullptr); });
+    std::jthread b([&] { Trainer(second).run(base / "b", false, nullptr); });
+  }
+  Trainer(first).run(base / "a-alone", false, nullptr);
+  Trainer(second).run(base / "b-alone", false, nullptr);
+  EXPECT_EQ(read(base / "a" / "checkpoints" / "step-0000004.agent"), read(base / "a-alone" / "checkpoints" / "step-0000004.agent"));
+  EXPECT_EQ(read(base / "b" / "checkpoints" / "step-0000004.agent"), read(base / "b-alone" / "checkpoints" / "step-0000004.agent"));
+}
+
 TEST(TrainerOnRanks, MoreRanksThanGradientChunksIsAnErrorOnEveryRank) {
   TrainDef def = ranked_def("mlp");
   def.gradient_chunk = 8;  // 2 chunks of the batch of 9
-  const auto outcomes = test::run_ranks(3, [&](distributed::Communicator& job) { Trainer trainer(def, {}, job); });
+  const auto outcomes = test::run_ranks(3, [&](distributed::Communicator& job) { Trainer trainer(def, {}, &job); });
   for (const auto& o : outcomes) EXPECT_NE(o.find("3 ranks for 2 gradient chunks"), std::string::npos) << o;
 }
 
@@ -143,7 +159,7 @@ TEST(TrainerOnRanks, RanksGivenDifferentSettingsAreAnErrorNamingTheSetting) {
   const auto outcomes = test::run_ranks(2, [&](distributed::Communicator& job) {
     TrainDef def = ranked_def("mlp");
     if (job.rank() == 1) def.adam.lr = 0.5;
-    Trainer trainer(def, {}, job);
+    Trainer trainer(def, {}, &job);
   });
   for (const auto& o : outcomes) EXPECT_NE(o.find("\"lr\": 0.5"), std::string::npos) << o;
 }
@@ -152,7 +168,7 @@ TEST(TrainerOnRanks, ABadInputOnOneRankEndsEveryRankWithItsMessage) {
   const auto outcomes = test::run_ranks(2, [&](distributed::Communicator& job) {
     TrainDef def = ranked_def("mlp");
     if (job.rank() == 1) def.scenario = "/nonexistent/map.json";
-    Trainer trainer(def, {}, job);
+    Trainer trainer(def, {}, &job);
   });
   for (const auto& o : outcomes) {
     EXPECT_NE(o.find("rank 1 of 2"), std::string::npos) << o;
