@@ -128,10 +128,11 @@ TEST(MpiRuns, AfterARankIsKilledTheLatestCheckpointResumesToThePlainRun) {
   if (const std::string why = without_mpi(); !why.empty()) GTEST_SKIP() << why;
   const fs::path dir = test::scratch_dir("mpi-kill");
   const fs::path run = dir / "killed-run";
-  // Long enough that the job is still running when rank 1 is killed after the first checkpoints.
+  // Long enough that the job is still running when a rank is killed after its first checkpoint
+  // (latest.json, which stays; a step's own files are pruned a few steps later).
   const std::string job = mpirun(2) + train_args + one_thread + " --steps 100000 --out '" + run.string() + "'";
-  const auto killed = test::run_shell("tries=0; (" + job + ") & job=$!; until [ -f '" + (run / "checkpoints" / "step-0000004.agent").string() +
-                                      "' ]; do sleep 0.05; tries=$((tries + 1)); [ $tries -lt 1200 ] || break; done; "
+  const auto killed = test::run_shell("tries=0; (" + job + ") & job=$!; until [ -f '" + (run / "checkpoints" / "latest.json").string() +
+                                      "' ]; do sleep 0.02; tries=$((tries + 1)); [ $tries -lt 3000 ] || break; done; "
                                       "pkill -KILL -n -f -- '--out " + run.string() + "'; wait $job");
   EXPECT_NE(killed.exit_code, 0) << "mpirun ends the job when a rank dies";
   const std::string latest = read(run / "checkpoints" / "latest.json");
