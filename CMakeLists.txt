@@ -15,6 +15,8 @@ option(MRTA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MRTA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MRTA_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(MRTA_WERROR "Treat warnings as errors" OFF)
+option(MRTA_FUZZ "Build tests/fuzz as libFuzzer targets (clang only; add MRTA_SANITIZE for ASan and UBSan)" OFF)
+set(MRTA_FUZZ_SECONDS 0 CACHE STRING "With MRTA_FUZZ: CTest fuzzes each target for this many seconds (0: only replay its corpus)")
 include(cmake/MrtaPython.cmake)
 # Off by default under the sanitizers: an instrumented extension only loads into
 # Python with the sanitizer runtime preloaded (LD_PRELOAD), and CI's time is short.
@@ -63,6 +65,14 @@ if(MRTA_SANITIZE)
   # drops the full debug info, which costs a third of the build's time.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+if(MRTA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MRTA_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage for libFuzzer in every object; only the fuzz targets link its runtime.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # One library with every module; each folder owns its sources (see docs/architecture.md).

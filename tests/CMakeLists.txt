@@ -23,3 +23,5 @@ if(NOT MRTA_SANITIZE)
                    -DWORK=${PROJECT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_install.cmake)
   set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
 endif()
+
+add_subdirectory(fuzz)

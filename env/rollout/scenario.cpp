@@ -30,12 +30,14 @@ struct Reader {
   // Refuses unknown keys, so a misspelt optional field is not silently dropped.
   void only(std::initializer_list<const char*> keys) const {
     if (!value.is_object()) fail(std::string("expected an object, got ") + value.type_name());
-    for (const auto& [key, v] : value.items())
+    for (const auto& item : value.items()) {
+      const std::string& key = item.key();
       if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
         std::string known;
         for (const char* k : keys) known += std::string(known.empty() ? "" : ", ") + k;
         fail(fmt::format("unknown field \"{}\" (known: {})", key, known));
       }
+    }
   }
   bool has(const char* key) const { return value.contains(key); }
   const json& need(const char* key) const {

@@ -1,0 +1,44 @@
+# Fuzz targets (docs/fuzzing.md): one per input path of the CLI, each
+# fuzz_<target>.cpp driving `mrta` in process (harness/), with its seeds and
+# every finding so far, minimised, in corpus/<target>/.
+#   MRTA_FUZZ=ON (clang): libFuzzer binaries. CTest replays each corpus
+#     (fuzz.<target>.corpus) and, with MRTA_FUZZ_SECONDS > 0, fuzzes each target
+#     for that long (fuzz.<target>.explore; a finding fails and prints the input).
+#   Otherwise (GCC): the same targets with a replay main, so they build and their
+#     corpus stays clean in every build.
+file(GLOB harness_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
+add_library(mrta_fuzz_harness STATIC ${harness_sources})
+target_include_directories(mrta_fuzz_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness)
+target_link_libraries(mrta_fuzz_harness PUBLIC mrta_cli)
+if(NOT MRTA_FUZZ)
+  add_library(mrta_fuzz_replay STATIC ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
+endif()
+
+file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(source IN LISTS fuzz_sources)
+  get_filename_component(binary ${source} NAME_WE)
+  string(REGEX REPLACE "^fuzz_" "" target ${binary})
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  if(NOT IS_DIRECTORY ${corpus})
+    message(FATAL_ERROR "fuzz target ${target} has no seed corpus: add ${corpus}/")
+  endif()
+  add_executable(${binary} ${source})
+  target_link_libraries(${binary} PRIVATE mrta_fuzz_harness)
+  if(MRTA_FUZZ)
+    target_link_options(${binary} PRIVATE -fsanitize=fuzzer)
+    # -runs=0: run every corpus input once, then stop.
+    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} -runs=0 ${corpus})
+    if(MRTA_FUZZ_SECONDS GREATER 0)
+      add_test(NAME fuzz.${target}.explore
+               COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${binary}> -DCORPUS=${corpus}
+                       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/explore/${target} -DSECONDS=${MRTA_FUZZ_SECONDS}
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/explore.cmake)
+      math(EXPR explore_timeout "${MRTA_FUZZ_SECONDS} * 2 + 120")
+      set_tests_properties(fuzz.${target}.explore PROPERTIES TIMEOUT ${explore_timeout})
+    endif()
+  else()
+    target_link_libraries(${binary} PRIVATE mrta_fuzz_replay)
+    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} ${corpus})
+  endif()
+  set_tests_properties(fuzz.${target}.corpus PROPERTIES TIMEOUT 300)
+endforeach()
