@@ -133,17 +133,16 @@ std::vector<int> OccupancyGrid::search(int from, int to) const {
 }
 
 std::optional<std::vector<Point>> OccupancyGrid::path(const Point& a, const Point& b) const {
-  const int goal = row_of(b.y) * cols_ + col_of(b.x);
-  if (blocked_[static_cast<std::size_t>(goal)]) return std::nullopt;
-  int start = row_of(a.y) * cols_ + col_of(a.x);
-  if (blocked_[static_cast<std::size_t>(start)]) start = nearest_free(start);
-  if (start < 0) return std::nullopt;
+  // An end in a blocked cell (a dock against a wall on a coarse grid) is left
+  // or reached through its nearest free cell, the same one either way.
+  const int start = nearest_free(cell_of(a)), goal = nearest_free(cell_of(b));
+  if (start < 0 || goal < 0) return std::nullopt;
   const std::vector<int> cells = search(start, goal);
   if (cells.empty()) return std::nullopt;
   std::vector<Point> raw{a};
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    // The end cells are represented by the exact points themselves.
-    if ((i == 0 && free_at(a)) || i + 1 == cells.size()) continue;
+    // A free end cell is represented by the exact point itself.
+    if ((i == 0 && free_at(a)) || (i + 1 == cells.size() && free_at(b))) continue;
     raw.push_back(centre(cells[i] % cols_, cells[i] / cols_));
   }
   raw.push_back(b);

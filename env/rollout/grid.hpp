@@ -47,9 +47,9 @@ class OccupancyGrid {
   int nearest_free(int cell) const;
 
   // The shortest 8-connected path from a to b through free cells, shortened by
-  // line of sight, as points from a to b (metres). A start in a blocked cell
-  // (a robot docked close to a wall) leaves by the nearest free cell. nullopt
-  // when b's cell is blocked or no path exists.
+  // line of sight, as points from a to b (metres). An end in a blocked cell
+  // (a robot docked close to a wall on a coarse grid) is left or reached by
+  // its nearest free cell. nullopt when no path exists.
   std::optional<std::vector<Point>> path(const Point& a, const Point& b) const;
 
  private:
@@ -80,7 +80,7 @@ DistanceMatrix grid_distances(const Scenario& scenario, const OccupancyGrid& gri
 // the shipped warehouse the entries are within 3.7 % of grid_distances'
 // (mean 1.3 %; tests/env/rollout/test_grid_distances.cpp). Entry i-j is
 // the shorter direction, never below the Euclidean distance; a node in a
-// blocked cell leaves by the nearest free cell but cannot be reached. The
+// blocked cell is left and reached by its nearest free cell, as path() does. The
 // Dijkstras run on `workers` when given, with the same result. Unreachable
 // pairs: the mrta::Error above, naming the nodes by label(i).
 // `progress`, when set, is told (done, total) as each node's field is finished:

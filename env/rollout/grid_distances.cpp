@@ -110,14 +110,19 @@ DistanceMatrix field_distances(const OccupancyGrid& grid, const std::vector<Poin
   std::mutex progress_mutex;
   int done = 0;
   const auto at = [n](int i, int j) { return static_cast<std::size_t>(i) * n + j; };
-  // directed(i, j): from node i's field to node j's point; a blocked target cell is unreachable.
+  // A node's entry cell: its own, or for a node in a blocked cell (a dock
+  // against a wall on a coarse grid) the nearest free one, by which its
+  // field also leaves; -1 on a grid without a free cell.
+  std::vector<int> entry(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) entry[static_cast<std::size_t>(j)] = grid.nearest_free(grid.cell_of(nodes[static_cast<std::size_t>(j)]));
+  // directed(i, j): from node i's field to node j's point, through j's entry cell.
   std::vector<double> directed(static_cast<std::size_t>(n) * n, inf);
   auto row = [&](int i, int) {
     const std::vector<double> field = distance_field(grid, nodes[static_cast<std::size_t>(i)]);
     for (int j = 0; j < n; ++j) {
       const Point& p = nodes[static_cast<std::size_t>(j)];
-      const int cell = grid.cell_of(p);
-      if (!grid.free_at(p)) continue;
+      const int cell = entry[static_cast<std::size_t>(j)];
+      if (cell < 0) continue;
       const Point centre = grid.centre(cell % grid.cols(), cell / grid.cols());
       directed[at(i, j)] = field[static_cast<std::size_t>(cell)] + std::hypot(p.x - centre.x, p.y - centre.y);
     }

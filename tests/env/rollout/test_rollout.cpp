@@ -135,6 +135,19 @@ TEST(Rollout, UnreachableWaypointIsReportedNotLoopedOn) {
   EXPECT_EQ(j["stops"][0]["reason"], "no path on the grid");
 }
 
+TEST(Rollout, ARobotComesHomeToADockInABlockedCellOfACoarseGrid) {
+  // The dock's 0.4 m cell is blocked (its centre is within footprint + margin of the wall).
+  const Scenario s = scenario_of(R"({"workspace": {"width": 6, "height": 3},
+    "robots": [{"x": 0.21, "y": 1.5, "yaw_deg": 0}], "waypoints": [{"x": 3, "y": 1.5}, {"x": 5, "y": 2}]})");
+  RolloutDef def;
+  def.grid.resolution = 0.4;
+  const Report r = run_rollout(s, plan_of(R"({"routes": [[0, 1]], "depot": "starts", "open": false})", s), def);
+  ASSERT_TRUE(r.all_visited);
+  EXPECT_TRUE(r.stops.empty());
+  EXPECT_TRUE(r.robots[0].completed);
+  EXPECT_LT(distance_to(r.robots[0].final_pose, 0.21, 1.5), def.position_tolerance + 0.02);
+}
+
 TEST(Rollout, TimeLimitStopsAndSaysWhere) {
   const Scenario s = scenario_of(R"({"workspace": {"width": 10, "height": 3},
     "robots": [{"x": 1, "y": 1}], "waypoints": [{"x": 9, "y": 1}, {"x": 9, "y": 2}]})");

@@ -167,6 +167,34 @@ TEST(Grid, NoPathIsReported) {
             std::string::npos);
 }
 
+// On a 0.4 m grid the cell of a dock 0.21 m from the west wall has its centre
+// within the footprint (0.2 m) plus margin (0.02 m) of the wall: it is blocked.
+constexpr const char* dock_by_the_wall = R"({"workspace": {"width": 6, "height": 3},
+  "robots": [{"x": 0.21, "y": 1.5, "yaw_deg": 0}], "waypoints": [{"x": 3, "y": 1.5}, {"x": 5, "y": 2}]})";
+
+TEST(Grid, ADockInABlockedCellIsLeftAndReachedByItsNearestFreeCell) {
+  const Scenario s = scenario_of(dock_by_the_wall);
+  const OccupancyGrid grid(s, {0.4, 0.02});
+  const Point dock{0.21, 1.5}, waypoint{3, 1.5};
+  ASSERT_FALSE(grid.free_at(dock));
+  const auto out = grid.path(dock, waypoint), back = grid.path(waypoint, dock);
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(back);
+  EXPECT_DOUBLE_EQ(back->back().x, dock.x);  // the path ends at the dock itself
+  EXPECT_DOUBLE_EQ(back->back().y, dock.y);
+  EXPECT_NEAR(path_length(*back), path_length(*out), 1e-9);
+  EXPECT_GE(path_length(*back), 3 - 0.21);
+  // Every distance from and to the dock is finite, the same both ways, and never below the straight line.
+  for (const DistanceMatrix& d : {grid_distances(s, grid, true, "dock.json"),
+                                  field_distances(grid, {{3, 1.5}, {5, 2}, dock}, [](int i) { return std::to_string(i); },
+                                                  "dock.json")}) {
+    ASSERT_EQ(d.size(), 3);
+    EXPECT_GE(d(0, 2), 3 - 0.21);
+    EXPECT_LT(d(0, 2), 3 - 0.21 + 0.5);
+    EXPECT_EQ(d(0, 2), d(2, 0));
+  }
+}
+
 TEST(GridDistances, EqualEuclideanOnAnEmptyMapAndNeverBelowIt) {
   const Scenario empty = scenario_of(empty_room);
   const OccupancyGrid grid(empty, {0.1, 0.02});
