@@ -16,6 +16,8 @@ bool consistent(const Batch& b) {
   return b.m >= 0 && b.n >= 0 && b.data.rows() == static_cast<Eigen::Index>(b.m) * b.n && b.data.cols() == b.c;
 }
 
+bool empty(const Batch& b) { return b.m == 0 || b.n == 0; }
+
 }  // namespace
 
 Agent::Agent(std::string name, AgentDims dims, AgentOptions options)
@@ -59,7 +61,9 @@ const Batch& Agent::forward_checked(const Batch& obs) {
   input_ = obs;  // same shape as last time: copies into the existing storage
   const int k = robots_.n;
   if (logits_.m != obs.m || logits_.n != obs.n || logits_.c != k) logits_ = Batch(obs.m, obs.n, k);
-  forward_impl(input_, logits_);
+  // An empty batch (M = 0 or N = 0) has empty logits; its layers never see it,
+  // as Eigen's reductions over 0-row blocks offset null pointers.
+  if (!empty(obs)) forward_impl(input_, logits_);
   has_forward_ = true;
   return logits_;
 }
@@ -69,7 +73,7 @@ void Agent::backward(const Batch& dlogits) {
   if (!consistent(dlogits) || dlogits.m != logits_.m || dlogits.n != logits_.n || dlogits.c != logits_.c)
     throw Error("agent '" + name_ + "': logit gradient of shape " + shape(dlogits) + " for logits of shape " +
                 shape(logits_));
-  backward_impl(input_, dlogits);
+  if (!empty(dlogits)) backward_impl(input_, dlogits);  // an empty batch has no gradient
 }
 
 std::size_t Agent::parameter_count() const {

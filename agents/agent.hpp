@@ -62,7 +62,8 @@ class Agent {
   WaypointLayout waypoint_layout() const;
 
   // obs: Batch(M, N, F) with any M, N >= 0 -> logits Batch(M, N, K), valid until
-  // the next forward. Keeps a copy of obs for backward. Buffers are reused: once
+  // the next forward (M = 0 or N = 0: empty logits, and forward_impl and
+  // backward_impl are not called). Keeps a copy of obs for backward. Buffers are reused: once
   // warmed up for a shape, a call allocates nothing. obs.c != F: mrta::Error.
   // This form is for agents of a fixed K without robot tokens (K = dims.robots).
   const Batch& forward(const Batch& obs);

@@ -122,8 +122,10 @@ void plot_routes(const PlotArgs& args) {
   const long long robots = plan.integer("robots");
   if (robots < 1 || robots > 1'000'000) plan.fail(fmt::format("\"robots\" is {}, expected at least 1", robots));
   problem.robots = static_cast<int>(robots);
+  // Read before the try: a missing key is its own error, and document["objective"] must exist below.
+  const std::string objective = plan.string("objective");
   try {
-    problem.objective = parse_objective(plan.string("objective"));
+    problem.objective = parse_objective(objective);
   } catch (const Error&) {
     plan.fail("\"objective\" is " + json_excerpt(document["objective"]) + " (known: sum, max)");
   }

@@ -140,7 +140,9 @@ TEST(AttentionAgent, GradientOfAPolicyLossThroughTheLogitsMatchesFiniteDifferenc
 }
 
 TEST(SelfAttention, InputAndParameterGradientsMatchFiniteDifferences) {
-  for (const auto& [dim, heads, m, n] : std::vector<std::array<int, 4>>{{4, 2, 2, 3}, {6, 3, 1, 5}, {3, 1, 3, 1}}) {
+  for (const auto& shape : std::vector<std::array<int, 4>>{{4, 2, 2, 3}, {6, 3, 1, 5}, {3, 1, 3, 1}}) {
+    // Named, not structured bindings: clang 14 cannot capture those in a lambda.
+    const int dim = shape[0], heads = shape[1], m = shape[2], n = shape[3];
     Pcg64 rng(static_cast<std::uint64_t>(dim * 100 + n));
     MultiHeadAttention attention(dim, heads, rng);
     const auto params = attention.parameters("attention");

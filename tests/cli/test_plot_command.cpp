@@ -246,6 +246,13 @@ TEST(PlotRoutes, MalformedPlanExitsTwoNamingTheFileAndKeepsTheOutput) {
   auto no_coordinates = good;
   no_coordinates.erase("coordinates");
   cases.emplace_back(no_coordinates, "missing \"coordinates\"");
+  // Found by tests/fuzz (plan): a missing objective once read past the JSON object.
+  auto no_objective = good;
+  no_objective.erase("objective");
+  cases.emplace_back(no_objective, "missing \"objective\"");
+  auto bad_objective = good;
+  bad_objective["objective"] = "fastest";
+  cases.emplace_back(bad_objective, "\"objective\" is \"fastest\" (known: sum, max)");
   auto wrong_robots = good;
   wrong_robots["robots"] = 3;
   cases.emplace_back(wrong_robots, "list of 3 routes");

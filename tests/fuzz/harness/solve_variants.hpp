@@ -1,5 +1,5 @@
 // The `mrta solve` command lines the instance and starts targets try: an input
-// picks one allocator (or shipped agent), planner, objective, K and depot mode
+// picks one allocator (or a tiny trained agent), planner, objective, K and depot mode
 // from its hash, so one corpus reaches every planner after a clean parse.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 namespace mrta::fuzz {
 
-// Options to append to `mrta solve ...`: --robots, --allocator or --agent,
+// Options to append to `mrta solve ...`: --robots, --allocator or --agent (with --force),
 // --planner, --objective, maybe --depot 0, --open and --refine. Budgets are
 // small (rounds, not seconds) so an input runs in milliseconds.
 // `depot`: whether a shared depot may be chosen (not with --starts).
