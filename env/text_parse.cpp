@@ -1,5 +1,7 @@
 #include "env/text_parse.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -105,9 +107,24 @@ NumberStatus parse_double(std::string_view field, double& value) {
 
 NumberStatus parse_integer(std::string_view field, long long& value) { return parse_whole(field, value); }
 
+std::string excerpt(std::string_view field) {
+  constexpr std::size_t most = 40;
+  if (field.size() <= most) return std::string(field);
+  std::size_t cut = most;
+  while (cut > 0 && (static_cast<unsigned char>(field[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(field.substr(0, cut)) + "...";
+}
+
+int require_count(std::string_view field, const std::string& source, int line, const std::string& what, int most) {
+  long long value = 0;
+  const NumberStatus status = parse_integer(field, value);
+  if (status == NumberStatus::ok && value >= 0 && value <= most) return static_cast<int>(value);
+  fail(source, line, fmt::format("{} '{}' is not a whole number in 0..{}", what, excerpt(field), most));
+}
+
 double require_double(std::string_view field, const std::string& source, int line, const std::string& what) {
   double value = 0.0;
-  const std::string quoted = what + " '" + std::string(field) + "'";
+  const std::string quoted = what + " '" + excerpt(field) + "'";
   switch (parse_double(field, value)) {
     case NumberStatus::ok: return value;
     case NumberStatus::not_a_number: fail(source, line, quoted + " is not a number");

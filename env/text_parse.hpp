@@ -36,9 +36,17 @@ enum class NumberStatus {
 NumberStatus parse_double(std::string_view field, double& value);
 NumberStatus parse_integer(std::string_view field, long long& value);
 
+// A field as messages quote it: at most 40 bytes, cut at a UTF-8 character
+// boundary and ending in "..." when longer, so no message repeats a whole line.
+std::string excerpt(std::string_view field);
+
 // parse_double that throws "<source> line <line>: <what> '<field>' is not a number"
-// (or "is not finite", "is out of range").
+// (or "is not finite", "is out of range"), quoting excerpt(field).
 double require_double(std::string_view field, const std::string& source, int line, const std::string& what);
+
+// A whole number in 0..most (a step, a count of robots or waypoints), for
+// values a program stores in an int; anything else throws like require_double.
+int require_count(std::string_view field, const std::string& source, int line, const std::string& what, int most);
 
 // A name read from a file (an instance's or a scenario's): at most max_name_length
 // bytes, since messages and plans repeat it. Longer: "<source> line <line>: <what> is ...".

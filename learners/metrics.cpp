@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "env/error.hpp"
+#include "env/text_parse.hpp"
 
 namespace mrta {
 
@@ -51,32 +52,33 @@ std::vector<MetricsRow> read_metrics_csv(const std::filesystem::path& path) {
     const auto where = path.string() + " line " + std::to_string(line_number);
     if (static_cast<int>(fields.size()) != columns)
       throw Error(where + ": expected " + std::to_string(columns) + " fields, got " + std::to_string(fields.size()));
-    auto parse = [&](const std::string& field) {
-      double value = 0.0;
-      const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-      if (error != std::errc() || end != field.data() + field.size()) throw Error(where + ": '" + field + "' is not a number");
-      return value;
+    // Strict: finite numbers, and whole numbers in range where an int holds them.
+    auto parse = [&](const std::string& field, const char* column) {
+      return text::require_double(field, path.string(), line_number, column);
     };
-    auto parse_optional = [&](const std::string& field) -> std::optional<double> {
+    auto parse_optional = [&](const std::string& field, const char* column) -> std::optional<double> {
       if (field.empty()) return std::nullopt;
-      return parse(field);
+      return parse(field, column);
+    };
+    auto parse_count = [&](const std::string& field, const char* column) {
+      return text::require_count(field, path.string(), line_number, column, std::numeric_limits<int>::max());
     };
     MetricsRow r;
-    r.step = static_cast<int>(parse(fields[0]));
-    r.mean_cost = parse(fields[1]);
-    r.degenerate_rate = parse(fields[2]);
-    r.mean_rc = parse(fields[3]);
-    r.loss = parse(fields[4]);
-    r.entropy = parse(fields[5]);
-    r.grad_norm = parse(fields[6]);
-    r.validation_cost = parse_optional(fields[7]);
-    r.validation_degenerate_rate = parse_optional(fields[8]);
-    r.kmeans_cost = parse(fields[9]);
-    r.steps_per_second = parse(fields[10]);
+    r.step = parse_count(fields[0], "step");
+    r.mean_cost = parse(fields[1], "mean_cost");
+    r.degenerate_rate = parse(fields[2], "degenerate_rate");
+    r.mean_rc = parse(fields[3], "mean_rc");
+    r.loss = parse(fields[4], "loss");
+    r.entropy = parse(fields[5], "entropy");
+    r.grad_norm = parse(fields[6], "grad_norm");
+    r.validation_cost = parse_optional(fields[7], "validation_cost");
+    r.validation_degenerate_rate = parse_optional(fields[8], "validation_degenerate_rate");
+    r.kmeans_cost = parse(fields[9], "kmeans_cost");
+    r.steps_per_second = parse(fields[10], "steps_per_second");
     if (columns > old_columns) {
-      r.robots = static_cast<int>(parse(fields[11]));
-      r.waypoints = static_cast<int>(parse(fields[12]));
-      r.lr = parse(fields[13]);
+      r.robots = parse_count(fields[11], "robots");
+      r.waypoints = parse_count(fields[12], "waypoints");
+      r.lr = parse(fields[13], "lr");
     }
     rows.push_back(r);
   }

@@ -123,8 +123,15 @@ TEST(PlotCurve, BadMetricsExitTwoNamingTheFileAndKeepTheOutput) {
   MetricsRow row;
   row.step = 1;
   write(dir / "bad.csv", metrics_csv({row}) + "2,x,0,0,0,0,0,,,1,1\n");
+  // Found by tests/fuzz (plot_metrics): a count beyond an int was converted to one.
+  write(dir / "huge.csv", metrics_csv({row}) + "2,1,0,0,0,0,0,,,1,1,10,77777777763,0.1\n");
+  write(dir / "nan.csv", metrics_csv({row}) + "2,nan,0,0,0,0,0,,,1,1,10,20,0.1\n");
   for (const auto& [path, message] : std::vector<std::pair<fs::path, std::string>>{
-           {dir / "missing.csv", "missing.csv"}, {dir / "empty-run", "metrics.csv"}, {dir / "bad.csv", "bad.csv line 3"}}) {
+           {dir / "missing.csv", "missing.csv"},
+           {dir / "empty-run", "metrics.csv"},
+           {dir / "bad.csv", "bad.csv line 3"},
+           {dir / "huge.csv", "huge.csv line 3: waypoints '77777777763' is not a whole number in 0..2147483647"},
+           {dir / "nan.csv", "nan.csv line 3: mean_cost 'nan' is not finite"}}) {
     if (path.filename() == "empty-run") fs::create_directories(path);
     const auto r = run_cli("plot curve --metrics " + quoted(path) + " --out " + quoted(out));
     EXPECT_EQ(r.exit_code, 2) << path << ": " << r.err;
