@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <filesystem>
 
 #include "agents/checkpoint.hpp"
@@ -120,14 +121,21 @@ SolveOutcome run_solve(SolveRequest& request) {
   // --distance grid: obstacle-aware path lengths in place of the Euclidean matrix,
   // over the waypoints only unless the docks are the depots (a shared depot is a waypoint).
   std::optional<DistanceMatrix> grid_dist;
+  const auto grid_start = std::chrono::steady_clock::now();
   if (grid) {
     rollout::GridDef grid_def = rollout::RolloutDef{}.grid;
     grid_def.resolution = request.grid_resolution;
     grid_dist = rollout::grid_distances(*out.scenario, rollout::OccupancyGrid(*out.scenario, grid_def),
                                         def.problem.depot == DepotKind::starts, request.scenario_file);
   }
+  // The reported time is the whole solve, the grid distances' search included.
+  const double grid_seconds =
+      grid ? std::chrono::duration<double>(std::chrono::steady_clock::now() - grid_start).count() : 0.0;
   auto run = [&](Allocator& allocator) {
-    return grid_dist ? solve(out.instance, def, allocator, *grid_dist) : solve(out.instance, def, allocator);
+    Solution solution =
+        grid_dist ? solve(out.instance, def, allocator, *grid_dist) : solve(out.instance, def, allocator);
+    solution.seconds += grid_seconds;
+    return solution;
   };
   if (agent) {
     AgentAllocator allocator(std::move(agent), {request.augment, request.force});

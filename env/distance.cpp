@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "env/error.hpp"
@@ -50,30 +51,39 @@ double tsplib_distance(EdgeWeightType type, double xi, double yi, double xj, dou
   return 0.0;
 }
 
-namespace {
-// The most points a dense matrix is built for (7.2 GB of doubles): beyond it a
-// clear error, not bad_alloc (docs/input-limits.md).
-constexpr Eigen::Index max_matrix_points = 30000;
-
-std::size_t checked_entries(const Points& points) {
-  if (points.rows() > max_matrix_points)
-    throw Error(fmt::format("{} points need a {}×{} distance matrix ({:.0f} GB): at most {} points", points.rows(),
-                            points.rows(), points.rows(), 8e-9 * static_cast<double>(points.rows() * points.rows()),
-                            max_matrix_points));
-  return static_cast<std::size_t>(points.rows() * points.rows());
-}
-}  // namespace
-
 DistanceMatrix::DistanceMatrix(const Points& points, Metric metric, EdgeWeightType type)
-    : n_(static_cast<int>(points.rows())), d_(checked_entries(points), 0.0) {
+    : n_(static_cast<int>(points.rows())),
+      dense_(points.rows() <= dense_limit),
+      from_points_(true),
+      metric_(metric),
+      type_(type),
+      points_(points) {
+  if (!dense_) return;
+  d_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_), 0.0);
   for (int i = 0; i < n_; ++i)
     for (int j = i + 1; j < n_; ++j) {
-      const double d = metric == Metric::euclidean
-                           ? (points.row(i) - points.row(j)).norm()
-                           : tsplib_distance(type, points(i, 0), points(i, 1), points(j, 0), points(j, 1));
+      const double d = computed(i, j);
       d_[static_cast<std::size_t>(i) * n_ + j] = d;
       d_[static_cast<std::size_t>(j) * n_ + i] = d;
     }
+}
+
+double DistanceMatrix::bound(std::span<const int> nodes) const {
+  if (!from_points_) throw Error("DistanceMatrix::bound: the distances were given, not computed from coordinates");
+  if (nodes.empty()) return 0.0;
+  double min_x = points_(nodes[0], 0), max_x = min_x, min_y = points_(nodes[0], 1), max_y = min_y;
+  for (const int i : nodes) {
+    min_x = std::min(min_x, points_(i, 0));
+    max_x = std::max(max_x, points_(i, 0));
+    min_y = std::min(min_y, points_(i, 1));
+    max_y = std::max(max_y, points_(i, 1));
+  }
+  // Every metric but GEO grows with |dx| and |dy|, which the box's diagonal
+  // bounds; the margin covers rounding. GEO's great circles are at most half
+  // the earth's circumference (π · 6378.388 km, 20,038 km), plus one.
+  if (metric_ == Metric::tsplib && type_ == EdgeWeightType::geo) return 20040.0;
+  const double diagonal = std::hypot(max_x - min_x, max_y - min_y) * (1.0 + 1e-9);
+  return metric_ == Metric::euclidean ? diagonal : tsplib_distance(type_, 0.0, 0.0, diagonal, 0.0) + 1.0;
 }
 
 DistanceMatrix DistanceMatrix::from_entries(int n, std::vector<double> entries, std::string_view source) {

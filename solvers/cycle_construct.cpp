@@ -45,6 +45,36 @@ void GreedyEdge::take_cheapest(std::vector<Edge>& edges) {
   }
 }
 
+// Each round pairs every end of a real node with its nearest other ends and
+// takes those edges cheapest first. A round always joins two fragments: the
+// cheapest pair of ends of different fragments found is free when its turn
+// comes, as every edge before it lies within a fragment.
+void GreedyEdge::join_nearby_ends(const CycleProblem& problem) {
+  const Points& coordinates = problem.coordinates();
+  const int real = static_cast<int>(coordinates.rows());
+  Points at;
+  for (;;) {
+    ends_.clear();
+    for (int i = 0; i < real; ++i)
+      if (degree_[i] < 2) ends_.push_back(i);
+    if (ends_.size() <= static_cast<std::size_t>(all_pairs_ends)) return;
+    at.resize(static_cast<Eigen::Index>(ends_.size()), 2);
+    for (std::size_t e = 0; e < ends_.size(); ++e) at.row(static_cast<Eigen::Index>(e)) = coordinates.row(ends_[e]);
+    const KdTree tree(at);
+    edges_.clear();
+    for (int e = 0; e < tree.size(); ++e) {
+      tree.nearest(e, join_neighbours, found_);
+      for (const KdTree::Neighbour& found : found_) {
+        const int a = ends_[e], b = ends_[found.index];
+        if (find(a) != find(b)) edges_.push_back({problem(a, b), std::min(a, b), std::max(a, b)});
+      }
+    }
+    const int before = taken_;
+    take_cheapest(edges_);
+    if (taken_ == before) return;  // not reached (see above); the pairs below finish regardless
+  }
+}
+
 void GreedyEdge::build(const CycleProblem& problem, std::span<const int> neighbours, int k,
                        std::vector<int>& cycle) {
   const int n = problem.size();
@@ -63,6 +93,7 @@ void GreedyEdge::build(const CycleProblem& problem, std::span<const int> neighbo
       edges_.push_back({problem(i, j), std::min(i, j), std::max(i, j)});
     }
   take_cheapest(edges_);
+  if (!problem.dense()) join_nearby_ends(problem);
 
   // Join the fragments: every pair of ends of different fragments, cheapest first.
   ends_.clear();

@@ -3,8 +3,10 @@
 // the lowest index).
 #pragma once
 
+#include <span>
 #include <vector>
 
+#include "env/kd_tree.hpp"
 #include "solvers/cycle_problem.hpp"
 
 namespace mrta {
@@ -17,7 +19,10 @@ void nearest_neighbour_cycle(const CycleProblem& problem, int start, std::vector
 // degree < 2 and no subtour closes, until the edges form one cycle. Typically
 // 15–20 % above optimal against nearest neighbour's 25 %, and a better start
 // for local search. Candidates are each node's `neighbours` (n×k, nearest
-// first) and then every pair of fragment ends. O(nk log nk + f² log f) for f fragments.
+// first) and then every pair of fragment ends: O(nk log nk + f² log f) for f
+// fragments. On sparse problems the ends are first joined by rounds over
+// their nearest other ends (a KdTree), cheapest first, until few are left:
+// O(nk log nk + f log f) per round, each round joining many fragments.
 class GreedyEdge {
  public:
   void build(const CycleProblem& problem, std::span<const int> neighbours, int k, std::vector<int>& cycle);
@@ -27,12 +32,17 @@ class GreedyEdge {
     double cost;
     int i, j;
   };
+  static constexpr int join_neighbours = 8;  // ends a sparse round pairs each end with
+  static constexpr int all_pairs_ends = 64;  // at most this many ends left: every pair
+
   void take_cheapest(std::vector<Edge>& edges);
+  void join_nearby_ends(const CycleProblem& problem);
   int find(int node);
 
   std::vector<Edge> edges_;
   std::vector<int> degree_, parent_, link_;  // link_: two slots per node, -1 = free
   std::vector<int> ends_;
+  std::vector<KdTree::Neighbour> found_;
   int taken_ = 0;
 };
 

@@ -11,7 +11,7 @@ void LocalSearch::load(const CycleProblem& problem) {
   k_ = std::min(neighbour_count, n_ - 1);
   eps_ = 1e-10 * problem.max_cost();
   neighbours_.resize(static_cast<std::size_t>(n_) * k_);
-  for (int i = 0; i < n_; ++i) {
+  for (int i = 0; problem.dense() && i < n_; ++i) {
     // Insertion into a sorted list of the k best so far: few inserts once it fills.
     const double* costs = problem.row(i);
     int* list = neighbours_.data() + static_cast<std::size_t>(i) * k_;
@@ -30,10 +30,29 @@ void LocalSearch::load(const CycleProblem& problem) {
       listed[at] = c;
     }
   }
+  if (!problem.dense()) load_sparse_neighbours(problem);
   tour_.resize(static_cast<std::size_t>(n_));
   pos_.resize(static_cast<std::size_t>(n_));
   queue_.resize(static_cast<std::size_t>(n_));
   queued_.resize(static_cast<std::size_t>(n_));
+}
+
+// The lists a dense load would give, but by planar distance (ties to the lower
+// index) from a KdTree: the dummy, at M from every stop, lists local nodes
+// 0..k-1, the origin first when there is one, and the origin, at 0 from the
+// dummy, lists it first.
+void LocalSearch::load_sparse_neighbours(const CycleProblem& problem) {
+  const KdTree tree(problem.coordinates());
+  const int origin = problem.origin(), dummy = problem.dummy();
+  for (int i = 0; i < tree.size(); ++i) {
+    int* list = neighbours_.data() + static_cast<std::size_t>(i) * k_;
+    const bool dummy_first = i == origin && dummy >= 0;
+    if (dummy_first) *list++ = dummy;
+    tree.nearest(i, dummy_first ? k_ - 1 : k_, found_);
+    for (const KdTree::Neighbour& found : found_) *list++ = found.index;
+  }
+  if (dummy >= 0)
+    for (int s = 0; s < k_; ++s) neighbours_[static_cast<std::size_t>(dummy) * k_ + s] = s;
 }
 
 void LocalSearch::set_cycle(std::span<const int> cycle, bool activate_all) {
@@ -69,7 +88,7 @@ void LocalSearch::optimise() {
 
 void LocalSearch::polish() {
   do optimise();
-  while (full_two_opt_scan());
+  while (problem_->dense() && full_two_opt_scan());
 }
 
 bool LocalSearch::improve_two_opt(int a) {

@@ -7,8 +7,10 @@
 //   2-opt : replace edges (a,b), (c,d) by (a,c), (b,d); reverses the shorter side
 //   Or-opt: move a segment of 1–3 nodes, either way round, between two
 //           neighbouring nodes elsewhere; shifts the shorter stretch between
-// polish() adds a full O(n²) 2-opt scan, so its result is 2-opt-optimal over
-// every pair of edges, not only over the neighbour lists.
+// polish() adds a full O(n²) 2-opt scan on dense problems, so its result is
+// 2-opt-optimal over every pair of edges, not only over the neighbour lists.
+// Sparse problems (CycleProblem::dense() false, thousands of nodes) skip that
+// scan and take their neighbour lists from a KdTree, so a pass is near-linear.
 // Costs are the problem's; a move counts only if it gains more than a
 // tolerance relative to the largest cost, so rounding cannot make it cycle.
 #pragma once
@@ -16,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "env/kd_tree.hpp"
 #include "solvers/cycle_problem.hpp"
 
 namespace mrta {
@@ -25,7 +28,8 @@ class LocalSearch {
   static constexpr int neighbour_count = 10;  // per node; 8–12 trade speed for quality
 
   // Binds the problem (kept by reference until the next load) and builds the
-  // neighbour lists: O(n² + n k log n).
+  // neighbour lists: O(n² + n k log n) dense, by cost; O(n log n + n k) sparse,
+  // by planar distance of the coordinates.
   void load(const CycleProblem& problem);
 
   // Takes `cycle` (a permutation of 0..n) as the current tour. With
@@ -34,7 +38,7 @@ class LocalSearch {
   void activate(int node);
 
   void optimise();  // improves from active nodes until none is left
-  void polish();    // optimise() and full 2-opt scans until neither improves
+  void polish();    // optimise() and (dense) full 2-opt scans until neither improves
 
   double length() const;  // current cycle, O(n)
   std::span<const int> neighbour_lists() const { return neighbours_; }  // n×k, nearest first
@@ -49,6 +53,7 @@ class LocalSearch {
     return {neighbours_.data() + static_cast<std::size_t>(node) * k_, static_cast<std::size_t>(k_)};
   }
 
+  void load_sparse_neighbours(const CycleProblem& problem);
   bool improve_two_opt(int a);
   bool improve_or_opt(int a);
   bool full_two_opt_scan();
@@ -67,6 +72,7 @@ class LocalSearch {
   std::vector<int> tour_, pos_;       // position -> node, node -> position
   std::vector<int> queue_;            // ring buffer of active nodes, capacity n
   std::vector<unsigned char> queued_;
+  std::vector<KdTree::Neighbour> found_;  // scratch of load_sparse_neighbours
   int head_ = 0, queued_count_ = 0;
 };
 

@@ -45,6 +45,21 @@ void CycleProblem::build(const DistanceMatrix& dist, std::span<const int> stops,
   if (has_dummy) global_.push_back(-1);
 
   const int real = has_dummy ? n_ - 1 : n_;  // nodes with a place in `dist`
+  dense_ = n_ <= dense_nodes || dist.coordinates() == nullptr;
+  if (!dense_) {
+    dist_ = &dist;
+    cost_.clear();
+    const Points& points = *dist.coordinates();
+    coordinates_.resize(real, 2);
+    for (int i = 0; i < real; ++i) coordinates_.row(i) = points.row(global_[i]);
+    max_cost_ = dist.bound(std::span<const int>(global_.data(), static_cast<std::size_t>(real)));
+    // As below, with the bound in place of the largest distance.
+    big_ = has_dummy ? real * max_cost_ + 1.0 : 0.0;
+    max_cost_ = std::max(max_cost_, big_);
+    return;
+  }
+  dist_ = nullptr;
+  coordinates_.resize(0, 2);
   cost_.resize(static_cast<std::size_t>(n_) * n_);
   double max_real = 0.0;
   for (int i = 0; i < real; ++i)

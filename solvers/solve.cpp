@@ -24,8 +24,11 @@ Solution solve(const Instance& instance, const SolveDef& def) {
 }
 
 Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator) {
+  const auto start = std::chrono::steady_clock::now();
   // The distances are built before the checks; solve() below checks before using them.
-  return solve(instance, def, allocator, plan_distances(instance, def.problem, def.metric));
+  Solution solution = solve(instance, def, allocator, plan_distances(instance, def.problem, def.metric));
+  solution.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return solution;
 }
 
 namespace {
@@ -34,6 +37,7 @@ constexpr int max_samples = 100'000;
 }  // namespace
 
 Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocator, const DistanceMatrix& dist) {
+  const auto start = std::chrono::steady_clock::now();
   if (def.samples > max_samples)
     throw Error("--samples " + std::to_string(def.samples) + ": at most " + std::to_string(max_samples));
   validate(instance, instance.name);
@@ -49,7 +53,6 @@ Solution solve(const Instance& instance, const SolveDef& def, Allocator& allocat
   allocator.set_docks(def.problem.depot == DepotKind::starts ? frame.apply(instance.starts) : Points(0, 2));
 
   Solution solution;
-  const auto start = std::chrono::steady_clock::now();
   if (auto planned = allocator.plan(unit, dist, def.problem, def.seed)) {
     // The allocator planned as it allocated (search, exact-mtsp): its plan stands.
     solution.plan = std::move(*planned);

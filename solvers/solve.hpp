@@ -36,7 +36,11 @@ struct Solution {
   std::vector<int> labels;  // per waypoint: its robot (-1 for a shared depot)
   Plan plan;                // routes, route_lengths and cost in instance units
   std::string planner;      // what ordered the tours: def.planner, or an allocator that plans itself (search)
-  double seconds = 0.0;     // wall time of allocation + planning (not loading)
+  // Wall time of the whole solve: checks, the plan's distances (when solve()
+  // builds them), allocation, planning and refinement; not loading or
+  // generating the instance. Given distances are not timed here (mrta solve
+  // adds the time it took to build grid distances).
+  double seconds = 0.0;
 };
 
 // The distances a plan is scored with: waypoints, then the instance's starts

@@ -27,7 +27,9 @@ void TwoOptPlanner::solve_cycle(const CycleProblem& problem, std::uint64_t, std:
   const int n = problem.size();
   search_.load(problem);
   double best = std::numeric_limits<double>::infinity();
-  for (int start = 0; start <= nearest_starts; ++start) {
+  // Sparse problems start from greedy alone: a nearest-neighbour walk is O(n²).
+  const int starts = problem.dense() ? nearest_starts : 0;
+  for (int start = 0; start <= starts; ++start) {
     if (start == 0)
       greedy_.build(problem, search_.neighbour_lists(), search_.neighbours_per_node(), start_);
     else

@@ -6,6 +6,9 @@
 // 3.0 % (n = 50) and 3.2 % (n = 100) above a long ILS run on average, 13 % and
 // 7 % at worst; the four starts end 1.2 % and 2.3 % above on average, 3.7 %
 // and 6.0 % at worst, for about 3× the time (~0.1–0.2 ms at n = 100).
+// Sparse problems (over CycleProblem::dense_nodes local nodes, distances from
+// coordinates) start from greedy alone, with KdTree neighbour lists and no
+// full 2-opt scan: near-linear per pass, ~5 % above optimal (docs/benchmarks.md).
 //
 // Small problems, where a local optimum depends most on the start and so on
 // the order the stops come in:

@@ -97,7 +97,8 @@ TEST_F(InputLimits, SizesFromTheCommandLine) {
   EXPECT_FALSE(fs::exists(dir / "b"));
   expect_exit_2("solve --random 2147483647 --robots 3", "2147483647 is more than 10000000");
   expect_exit_2("generate --random 2147483647 --out '" + (dir / "g.json").string() + "'", "is more than 10000000");
-  expect_exit_2("solve --random 40000 --robots 3", "40000 points need a 40000×40000 distance matrix");
+  // Distances have no cap (computed on the fly beyond DistanceMatrix::dense_limit), a dense eigensolver has.
+  expect_exit_2("solve --random 40000 --robots 3 --allocator spectral", "40000 waypoints exceed the limit of 3000");
   expect_exit_2("solve --random 50 --robots 3 --samples 2147483647", "--samples 2147483647: at most 100000");
   expect_exit_2("train --agent mlp --threads 2147483647 --steps 1 --quiet --out '" + (dir / "c").string() + "'",
                 "--threads 2147483647: at most 1024 threads");

@@ -1,11 +1,15 @@
-// TSPLIB 95 distance functions and the dense distance matrix.
+// TSPLIB 95 distance functions and the distance matrix, dense or computed on the fly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "env/distance.hpp"
 #include "env/error.hpp"
+#include "env/rng.hpp"
 
 namespace mrta {
 namespace {
@@ -86,6 +90,77 @@ TEST(DistanceMatrix, ParsesMetricNames) {
     EXPECT_NE(std::string(e.what()).find("'manhattan'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("euclidean, tsplib"), std::string::npos) << e.what();
   }
+}
+
+// Points spread over a large range with a few duplicates, the kind that would
+// show a difference in the last bit.
+Points awkward_points(int n, std::uint64_t seed) {
+  Pcg64 rng(seed);
+  Points points(n, 2);
+  for (int i = 0; i < n; ++i) points.row(i) << 1e4 * rng.uniform() - 3e3, 7.0 * rng.uniform() + 1e3;
+  for (int i = 5; i < n; i += 97) points.row(i) = points.row(i - 5);
+  return points;
+}
+
+// What the dense matrix held before distances were computed on the fly: the
+// upper triangle from these very expressions, the lower one a copy.
+double dense_entry(const Points& p, int i, int j, Metric metric, EdgeWeightType type) {
+  if (i > j) std::swap(i, j);
+  return metric == Metric::euclidean ? (p.row(i) - p.row(j)).norm()
+                                     : tsplib_distance(type, p(i, 0), p(i, 1), p(j, 0), p(j, 1));
+}
+
+TEST(DistanceMatrix, DenseUpToTheLimitThenComputedWithTheSameBits) {
+  const int n = DistanceMatrix::dense_limit + 300;
+  const Points points = awkward_points(n, 3);
+  const struct {
+    Metric metric;
+    EdgeWeightType type;
+  } kinds[] = {{Metric::euclidean, EdgeWeightType::euc_2d}, {Metric::tsplib, EdgeWeightType::euc_2d},
+               {Metric::tsplib, EdgeWeightType::ceil_2d}, {Metric::tsplib, EdgeWeightType::att},
+               {Metric::tsplib, EdgeWeightType::geo}};
+  Pcg64 rng(5);
+  for (const auto& kind : kinds) {
+    const DistanceMatrix computed(points, kind.metric, kind.type);
+    const DistanceMatrix dense(points.topRows(DistanceMatrix::dense_limit), kind.metric, kind.type);
+    ASSERT_FALSE(computed.dense());
+    ASSERT_TRUE(dense.dense());
+    ASSERT_EQ(computed.size(), n);
+    ASSERT_NE(computed.coordinates(), nullptr);
+    for (int s = 0; s < 20000; ++s) {
+      const int i = static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
+      const int j = s % 50 == 0 ? i : static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
+      const double expected = dense_entry(points, i, j, kind.metric, kind.type);
+      // EXPECT_EQ on doubles: the same bits, not merely close.
+      ASSERT_EQ(computed(i, j), expected) << i << "-" << j;
+      ASSERT_EQ(computed(j, i), expected);
+      if (i < DistanceMatrix::dense_limit && j < DistanceMatrix::dense_limit) {
+        ASSERT_EQ(dense(i, j), expected);
+      }
+    }
+    // Every pair of a few nodes, and the bound over them.
+    const std::vector<int> nodes = {0, 7, 99, n - 1, n / 2, 5, 1234, 2047, 2048};
+    double largest = 0.0;
+    for (const int i : nodes)
+      for (const int j : nodes) largest = std::max(largest, computed(i, j));
+    EXPECT_GE(computed.bound(nodes), largest);
+    EXPECT_GE(dense.bound(std::vector<int>{0, 7, 99, 2047}), dense(0, 2047));
+  }
+}
+
+TEST(DistanceMatrix, GivenEntriesStayDenseWithoutCoordinates) {
+  const DistanceMatrix given = DistanceMatrix::from_entries(2, {0.0, 3.5, 3.5, 0.0}, "test");
+  EXPECT_TRUE(given.dense());
+  EXPECT_EQ(given.coordinates(), nullptr);
+  EXPECT_EQ(given(0, 1), 3.5);
+  EXPECT_THROW(given.bound(std::vector<int>{0, 1}), Error);
+}
+
+TEST(DistanceMatrix, FarBeyondTheOldCapInLinearMemory) {
+  const Points points = awkward_points(200'000, 9);  // a dense matrix would need 320 GB
+  const DistanceMatrix dist(points);
+  EXPECT_FALSE(dist.dense());
+  EXPECT_EQ(dist(199'999, 3), dense_entry(points, 3, 199'999, Metric::euclidean, EdgeWeightType::euc_2d));
 }
 
 }  // namespace

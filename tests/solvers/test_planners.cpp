@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "env/error.hpp"
 #include "env/loaders.hpp"
 #include "env/rng.hpp"
+#include "solvers/cycle_problem.hpp"
 #include "solvers/planner.hpp"
 #include "test_support.hpp"
 
@@ -333,6 +335,67 @@ TEST(TwoOptPlanner, TsplibToursAreCloseToOptimal) {
     std::iota(stops.begin(), stops.end(), 0);
     EXPECT_LE(make_planner("two-opt")->plan(dist, stops).length, 1.04 * known.optimum) << known.file;
     EXPECT_LE(make_planner("ils")->plan(dist, stops, {}, 1).length, 1.01 * known.optimum) << known.file;
+  }
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+// Beyond CycleProblem::dense_nodes local nodes, over distances from
+// coordinates, a problem holds no n×n costs: each is the matrix's own.
+TEST(CycleProblem, LargeProblemsReadTheirCostsFromTheDistances) {
+  const Case c = random_case(2600, 2500, 41);
+  ASSERT_FALSE(c.dist.dense());
+  for (const TourEnds ends : all_modes(c.origin)) {
+    SCOPED_TRACE(describe(ends));
+    CycleProblem problem;
+    problem.build(c.dist, c.stops, ends);
+    ASSERT_FALSE(problem.dense());
+    const int origin = ends.origin >= 0 ? 0 : -1, dummy = ends.open ? problem.size() - 1 : -1;
+    EXPECT_EQ(problem.origin(), origin);
+    EXPECT_EQ(problem.dummy(), dummy);
+    std::vector<int> global;  // local node -> node of the matrix
+    if (ends.origin >= 0) global.push_back(ends.origin);
+    global.insert(global.end(), c.stops.begin(), c.stops.end());
+    ASSERT_EQ(problem.coordinates().rows(), static_cast<Eigen::Index>(global.size()));
+    double largest = 0.0;
+    for (std::size_t i = 0; i < global.size(); i += 7)
+      for (std::size_t j = 0; j < global.size(); j += 5) {
+        const int a = static_cast<int>(i), b = static_cast<int>(j);
+        EXPECT_EQ(problem(a, b), c.dist(global[i], global[j]));
+        largest = std::max(largest, problem(a, b));
+      }
+    EXPECT_GE(problem.max_cost(), largest);
+    if (dummy >= 0) {
+      EXPECT_EQ(problem(dummy, dummy), 0.0);
+      EXPECT_EQ(problem(dummy, 1), problem(1, dummy));
+      EXPECT_GT(problem(dummy, 1), 2500 * largest);  // M exceeds every path
+      if (origin >= 0) {
+        EXPECT_EQ(problem(dummy, origin), 0.0);
+      }
+    }
+  }
+}
+
+// Tours of thousands of stops: every planner but exact, every mode, valid and
+// measured exactly; two-opt's free closed tour near the expected optimum of
+// uniform points, 0.7124 · sqrt(n · area) (Beardwood–Halton–Hammersley; the
+// boundary adds a few per cent at this n).
+TEST(Planners, LargeToursAreValidInEveryMode) {
+  for (const double duplicates : {0.0, 0.2}) {
+    const Case c = random_case(3001, 3000, 43, duplicates);
+    for (const std::string name : {"nearest", "two-opt", "ils"})
+      for (const TourEnds ends : all_modes(c.origin)) {
+        SCOPED_TRACE(name + ", " + describe(ends) + ", duplicates " + std::to_string(duplicates));
+        const Tour tour = make_planner(name, {.ils_iterations = 200})->plan(c.dist, c.stops, ends, 1);
+        expect_permutation(tour.stops, c.stops);
+        EXPECT_EQ(tour.length, tour_length(c.dist, tour.stops, ends));
+        if (name == "two-opt" && ends.origin < 0 && !ends.open && duplicates == 0.0) {
+          EXPECT_LT(tour.length, 1.12 * 0.7124 * std::sqrt(3000.0));
+          EXPECT_GT(tour.length, 0.7124 * std::sqrt(3000.0));
+        }
+      }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "env/error.hpp"
+#include "env/generators.hpp"
 #include "env/rng.hpp"
 #include "solvers/allocator.hpp"
 #include "solvers/solve.hpp"
@@ -94,6 +95,59 @@ TEST(Solve, EveryPlannerAndAllocatorWorksAtTheEdgeOfTheRange) {
       EXPECT_TRUE(std::isfinite(s.plan.cost)) << allocator << " + " << planner;
       EXPECT_GT(s.plan.cost, 1e150) << allocator << " + " << planner;
     }
+}
+
+}  // namespace mrta
+
+namespace mrta {
+
+namespace {
+// Every allocatable waypoint in exactly one route, every route length its
+// tour's, the cost their sum: what a plan of any size must satisfy.
+void expect_whole_plan(const Instance& instance, const ProblemDef& problem, const Solution& s) {
+  const DistanceMatrix dist = plan_distances(instance, problem, Metric::euclidean);
+  std::vector<int> seen(static_cast<std::size_t>(instance.size()), 0);
+  double total = 0.0;
+  ASSERT_EQ(s.plan.routes.size(), static_cast<std::size_t>(problem.robots));
+  for (int k = 0; k < problem.robots; ++k) {
+    const auto& route = s.plan.routes[static_cast<std::size_t>(k)];
+    for (const int w : route) ++seen[static_cast<std::size_t>(w)];
+    EXPECT_EQ(s.plan.route_lengths[static_cast<std::size_t>(k)],
+              tour_length(dist, route, tour_ends(problem, instance.size(), k)));
+    total += s.plan.route_lengths[static_cast<std::size_t>(k)];
+  }
+  std::vector<int> once(static_cast<std::size_t>(instance.size()), 1);
+  if (problem.depot == DepotKind::shared) once[static_cast<std::size_t>(problem.depot_index)] = 0;
+  EXPECT_EQ(seen, once);
+  EXPECT_DOUBLE_EQ(s.plan.cost, total);
+  EXPECT_FALSE(s.plan.degenerate);
+  EXPECT_GT(s.seconds, 0.0);
+}
+}  // namespace
+
+// Thousands of waypoints per robot: distances computed on the fly and tours
+// planned sparsely (KdTree neighbour lists), in every depot mode.
+TEST(Solve, LargeInstancesGiveWholePlansInEveryDepotMode) {
+  Instance instance = uniform_instance(7000, 3);
+  instance.starts = uniform_instance(3, 4).waypoints;
+  for (int mode = 0; mode < 4; ++mode) {
+    SolveDef def;
+    def.problem.robots = 3;
+    if (mode == 1) def.problem.depot = DepotKind::shared, def.problem.depot_index = 17;
+    if (mode == 2) def.problem.depot = DepotKind::starts;
+    def.problem.open = mode == 3;
+    SCOPED_TRACE("mode " + std::to_string(mode));
+    expect_whole_plan(instance, def.problem, solve(instance, def));
+  }
+}
+
+// The dense matrix stopped at 30,000 points (7.2 GB); distances from
+// coordinates now have no such cap.
+TEST(Solve, AboveTheOldDenseCap) {
+  const Instance instance = uniform_instance(30'001, 1);
+  SolveDef def;
+  def.problem.robots = 10;
+  expect_whole_plan(instance, def.problem, solve(instance, def));
 }
 
 }  // namespace mrta
