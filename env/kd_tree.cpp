@@ -22,6 +22,8 @@ KdTree::KdTree(const Points& points) {
   }
   order_.resize(static_cast<std::size_t>(n));
   std::iota(order_.begin(), order_.end(), 0);
+  leaf_of_.assign(static_cast<std::size_t>(n), -1);
+  removed_.assign(static_cast<std::size_t>(n), 0);
   if (n > 0) {
     nodes_.reserve(static_cast<std::size_t>(2 * (n / leaf_size + 1)));
     build(0, n);
@@ -29,7 +31,8 @@ KdTree::KdTree(const Points& points) {
 }
 
 int KdTree::build(int begin, int end) {
-  Node node{x_[order_[begin]], y_[order_[begin]], x_[order_[begin]], y_[order_[begin]], begin, end, order_[begin]};
+  Node node{x_[order_[begin]], y_[order_[begin]], x_[order_[begin]], y_[order_[begin]], begin, end, order_[begin],
+            end - begin};
   for (int p = begin; p < end; ++p) {
     const int i = order_[p];
     node.min_x = std::min(node.min_x, x_[i]);
@@ -40,7 +43,10 @@ int KdTree::build(int begin, int end) {
   }
   const int at = static_cast<int>(nodes_.size());
   nodes_.push_back(node);
-  if (end - begin <= leaf_size) return at;
+  if (end - begin <= leaf_size) {
+    for (int p = begin; p < end; ++p) leaf_of_[order_[p]] = at;
+    return at;
+  }
   // Split at the median of the wider side; equal coordinates split by index.
   const std::vector<double>& axis = node.max_x - node.min_x >= node.max_y - node.min_y ? x_ : y_;
   const int mid = begin + (end - begin) / 2;
@@ -50,12 +56,20 @@ int KdTree::build(int begin, int end) {
   const int right = build(mid, end);
   nodes_[at].left = left;
   nodes_[at].right = right;
+  nodes_[left].parent = nodes_[right].parent = at;
   return at;
+}
+
+void KdTree::remove(int i) {
+  if (removed_[i]) return;
+  removed_[i] = 1;
+  // low_index stays: a bound below the lowest index left is still a bound.
+  for (int at = leaf_of_[i]; at >= 0; at = nodes_[at].parent) --nodes_[at].alive;
 }
 
 void KdTree::nearest(double x, double y, int k, int exclude, std::vector<Neighbour>& out) const {
   out.clear();
-  if (k <= 0 || nodes_.empty()) return;
+  if (k <= 0 || nodes_.empty() || nodes_[0].alive == 0) return;
   search(0, x, y, k, exclude, out);
 }
 
@@ -64,7 +78,7 @@ void KdTree::search(int at, double x, double y, int k, int exclude, std::vector<
   if (node.left < 0) {
     for (int p = node.begin; p < node.end; ++p) {
       const int i = order_[p];
-      if (i == exclude) continue;
+      if (i == exclude || removed_[i]) continue;
       const Neighbour candidate{squared_distance(x, y, x_[i], y_[i]), i};
       if (static_cast<int>(best.size()) == k) {
         if (!before(candidate, best.back())) continue;
@@ -82,6 +96,7 @@ void KdTree::search(int at, double x, double y, int k, int exclude, std::vector<
     return squared_distance(dx, dy, 0.0, 0.0);  // the same arithmetic as a point's, so never above it
   };
   auto worth = [&](const Node& box, double lower) {
+    if (box.alive == 0) return false;
     if (static_cast<int>(best.size()) < k) return true;
     const Neighbour& worst = best.back();
     return lower < worst.squared_distance || (lower == worst.squared_distance && box.low_index < worst.index);

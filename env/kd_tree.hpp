@@ -37,18 +37,24 @@ class KdTree {
 
   int size() const { return static_cast<int>(x_.size()); }
 
-  // The min(k, n - excluded) points nearest to (x, y), nearest first, ties to
-  // the lower index, leaving out point `exclude` (-1: none). Writes `out`,
-  // reusing its storage; k >= 0.
+  // The min(k, n - left out) points nearest to (x, y), nearest first, ties to
+  // the lower index, leaving out point `exclude` (-1: none) and removed ones.
+  // Writes `out`, reusing its storage; k >= 0.
   void nearest(double x, double y, int k, int exclude, std::vector<Neighbour>& out) const;
   // The k nearest to point i of the set, itself left out.
   void nearest(int i, int k, std::vector<Neighbour>& out) const { nearest(x_[i], y_[i], k, i, out); }
+
+  // Leaves point i out of later queries (a nearest-neighbour walk's visited
+  // points): O(log n). Removing a removed point does nothing.
+  void remove(int i);
 
  private:
   struct Node {
     double min_x, min_y, max_x, max_y;  // bounding box of the node's points
     int begin, end;                     // its points: order_[begin, end)
     int low_index;                      // the lowest point index below it, for ties at the pruning bound
+    int alive;                          // its points not removed
+    int parent = -1;
     int left = -1, right = -1;          // children, or -1 for a leaf
   };
   static constexpr int leaf_size = 8;
@@ -59,6 +65,8 @@ class KdTree {
   std::vector<double> x_, y_;
   std::vector<int> order_;  // point indices, grouped by node
   std::vector<Node> nodes_;
+  std::vector<int> leaf_of_;                // per point: its leaf
+  std::vector<unsigned char> removed_;      // per point
 };
 
 }  // namespace mrta

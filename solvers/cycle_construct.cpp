@@ -4,8 +4,36 @@
 
 namespace mrta {
 
+namespace {
+// By planar distance over a KdTree whose visited points are removed. The
+// dummy, at M from every stop, comes last (or first when it is the start,
+// followed by the origin or local node 0, as the dense walk does).
+void sparse_nearest_neighbour_cycle(const CycleProblem& problem, int start, std::vector<int>& cycle) {
+  const Points& at = problem.coordinates();
+  const int dummy = problem.dummy();
+  const int real = static_cast<int>(at.rows());
+  KdTree tree(at);
+  std::vector<KdTree::Neighbour> found;
+  cycle.clear();
+  int here = start;
+  if (start == dummy) {
+    cycle.push_back(dummy);
+    here = problem.origin() >= 0 ? problem.origin() : 0;
+  }
+  for (int step = 0;; ++step) {
+    cycle.push_back(here);
+    tree.remove(here);
+    if (step + 1 == real) break;
+    tree.nearest(at(here, 0), at(here, 1), 1, -1, found);
+    here = found.front().index;
+  }
+  if (dummy >= 0 && start != dummy) cycle.push_back(dummy);
+}
+}  // namespace
+
 void nearest_neighbour_cycle(const CycleProblem& problem, int start, std::vector<int>& cycle,
                              std::vector<unsigned char>& visited) {
+  if (!problem.dense()) return sparse_nearest_neighbour_cycle(problem, start, cycle);
   const int n = problem.size();
   cycle.clear();
   if (n == 0) return;

@@ -11,7 +11,9 @@
 
 namespace mrta {
 
-// From `start`, always on to the cheapest unvisited node. O(n²).
+// From `start`, always on to the cheapest unvisited node: O(n²) dense; on
+// sparse problems the nearest by planar distance (a KdTree with the visited
+// points removed), O(n log n) typically.
 void nearest_neighbour_cycle(const CycleProblem& problem, int start, std::vector<int>& cycle,
                              std::vector<unsigned char>& visited);
 

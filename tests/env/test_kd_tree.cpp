@@ -93,3 +93,46 @@ TEST(KdTree, CollinearAndGridPoints) {
 
 }  // namespace
 }  // namespace mrta
+
+namespace mrta {
+
+// A nearest-neighbour walk: each step the nearest point not yet removed,
+// exactly as a brute-force scan over the points left picks it.
+TEST(KdTree, RemovedPointsAreLeftOut) {
+  for (const double duplicates : {0.0, 0.5}) {
+    Pcg64 rng(13);
+    Points points(600, 2);
+    for (int i = 0; i < 600; ++i) {
+      if (i > 0 && rng.uniform() < duplicates)
+        points.row(i) = points.row(static_cast<int>(rng.below(static_cast<std::uint64_t>(i))));
+      else
+        points.row(i) << rng.uniform(), rng.uniform();
+    }
+    KdTree tree(points);
+    std::vector<unsigned char> left(600, 1);
+    std::vector<KdTree::Neighbour> found;
+    int here = 0;
+    for (int step = 1; step < 600; ++step) {
+      tree.remove(here);
+      tree.remove(here);  // twice: no effect
+      left[static_cast<std::size_t>(here)] = 0;
+      tree.nearest(points(here, 0), points(here, 1), 3, -1, found);
+      KdTree::Neighbour best{0.0, -1};
+      int count = 0;
+      for (int i = 0; i < 600; ++i) {
+        if (!left[static_cast<std::size_t>(i)]) continue;
+        ++count;
+        const double d = squared_distance(points(here, 0), points(here, 1), points(i, 0), points(i, 1));
+        if (best.index < 0 || d < best.squared_distance) best = {d, i};
+      }
+      ASSERT_EQ(found.size(), static_cast<std::size_t>(std::min(count, 3))) << "step " << step;
+      ASSERT_EQ(found.front().index, best.index) << "step " << step;
+      here = best.index;
+    }
+    tree.remove(here);
+    tree.nearest(0.5, 0.5, 3, -1, found);
+    EXPECT_TRUE(found.empty());
+  }
+}
+
+}  // namespace mrta
