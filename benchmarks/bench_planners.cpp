@@ -10,6 +10,11 @@
 // unit square (Pcg64 seed 1), real Euclidean distances; counter length in
 // unit-square units. exact runs at n = 8, 10, 12 instead: Held–Karp stops at 12.
 //
+// BM_PlannerLarge/<planner>/<n>: one closed tour over n = 2048 (the largest
+// dense problem: n×n local costs, O(n²) starts and scans), 2049, 10,000 and
+// 50,000 uniform points (sparse: KdTree neighbour lists, greedy start alone
+// for two-opt); counter length in unit-square units.
+//
 // BM_PlannerDepotOpen/<planner>/<n>: n = 8, 12 stops uniform on the unit
 // square, an open tour from a depot (a fleet's shared-depot route), where
 // two-opt adds its small-problem kicks; counter gap_pct against Held–Karp.
@@ -90,6 +95,10 @@ void BM_PlannerUniform(benchmark::State& state, const std::string& planner_name)
   run(state, *planner, dist);
 }
 
+void BM_PlannerLarge(benchmark::State& state, const std::string& planner_name) {
+  BM_PlannerUniform(state, planner_name);
+}
+
 void BM_PlannerDepotOpen(benchmark::State& state, const std::string& planner_name) {
   const int n = static_cast<int>(state.range(0));
   mrta::Pcg64 rng(2);
@@ -126,6 +135,9 @@ const bool registered = [] {
         ->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BM_PlannerDepotOpen/" + planner).c_str(), BM_PlannerDepotOpen, planner)
         ->Arg(8)->Arg(12)->Unit(benchmark::kMicrosecond);
+    if (planner != "ils")
+      benchmark::RegisterBenchmark(("BM_PlannerLarge/" + planner).c_str(), BM_PlannerLarge, planner)
+          ->Arg(2048)->Arg(2049)->Arg(10000)->Arg(50000)->Unit(benchmark::kMillisecond);
   }
   return true;
 }();

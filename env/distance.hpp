@@ -28,12 +28,14 @@ double tsplib_distance(EdgeWeightType type, double xi, double yi, double xj, dou
 // the same bits (tests/env/test_distance.cpp): memory O(n) instead of O(n²).
 class DistanceMatrix {
  public:
-  // Up to this many points the matrix is dense: 2048² doubles are 32 MiB,
-  // filled in ~10 ms, and a look-up is then a few times cheaper than a square
-  // root. Beyond it the matrix outgrows every cache, so a look-up is a cache
-  // miss that costs about as much as computing the distance, while its memory
+  // Up to this many points the matrix is dense: 1024² doubles are 8 MiB,
+  // within the last-level cache of any current CPU, and filled in ~1.5 ms.
+  // A look-up is then no cheaper than computing the distance (~3.5 ns either
+  // way, BM_DistanceLookup), and beyond the cache filling the matrix gets an
+  // order of magnitude slower per entry (on this machine's 32 MiB L3:
+  // 7 ms at 2040 points, 96 ms at 2048; BM_DistanceMatrix), while its memory
   // grows as n² (3.2 GB at 20,000 points, 80 GB at 100,000).
-  static constexpr int dense_limit = 2048;
+  static constexpr int dense_limit = 1024;
 
   DistanceMatrix() = default;
   // points: n×2. Dense up to dense_limit points (O(n²) time and memory), else

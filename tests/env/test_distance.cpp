@@ -139,12 +139,13 @@ TEST(DistanceMatrix, DenseUpToTheLimitThenComputedWithTheSameBits) {
       }
     }
     // Every pair of a few nodes, and the bound over them.
-    const std::vector<int> nodes = {0, 7, 99, n - 1, n / 2, 5, 1234, 2047, 2048};
+    const int limit = DistanceMatrix::dense_limit;
+    const std::vector<int> nodes = {0, 7, 99, n - 1, n / 2, 5, limit - 1, limit};
     double largest = 0.0;
     for (const int i : nodes)
       for (const int j : nodes) largest = std::max(largest, computed(i, j));
     EXPECT_GE(computed.bound(nodes), largest);
-    EXPECT_GE(dense.bound(std::vector<int>{0, 7, 99, 2047}), dense(0, 2047));
+    EXPECT_GE(dense.bound(std::vector<int>{0, 7, 99, limit - 1}), dense(0, limit - 1));
   }
 }
 
