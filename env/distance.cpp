@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "env/error.hpp"
 
@@ -49,6 +50,12 @@ double tsplib_distance(EdgeWeightType type, double xi, double yi, double xj, dou
     }
   }
   return 0.0;
+}
+
+double DistanceMatrix::computed(int i, int j) const {
+  if (i > j) std::swap(i, j);
+  if (metric_ == Metric::euclidean) return (points_.row(i) - points_.row(j)).norm();
+  return tsplib_distance(type_, points_(i, 0), points_(i, 1), points_(j, 0), points_(j, 1));
 }
 
 DistanceMatrix::DistanceMatrix(const Points& points, Metric metric, EdgeWeightType type)

@@ -5,7 +5,6 @@
 
 #include <span>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "env/instance.hpp"
@@ -52,6 +51,8 @@ class DistanceMatrix {
   }
   int size() const { return n_; }
   bool dense() const { return dense_; }
+  // Dense only: row i of the matrix, for loops that read many entries.
+  const double* row(int i) const { return d_.data() + static_cast<std::size_t>(i) * n_; }
 
   // The points the distances come from (n×2), or nullptr for given entries.
   const Points* coordinates() const { return from_points_ ? &points_ : nullptr; }
@@ -61,12 +62,9 @@ class DistanceMatrix {
 
  private:
   // The distance as the dense matrix holds it: its upper triangle (i < j) is
-  // what is computed, the lower one a copy.
-  double computed(int i, int j) const {
-    if (i > j) std::swap(i, j);
-    if (metric_ == Metric::euclidean) return (points_.row(i) - points_.row(j)).norm();
-    return tsplib_distance(type_, points_(i, 0), points_(i, 1), points_(j, 0), points_(j, 1));
-  }
+  // what is computed, the lower one a copy. Out of line, so that operator()
+  // stays small enough to inline into the planners' dense hot loops.
+  double computed(int i, int j) const;
 
   int n_ = 0;
   bool dense_ = true;

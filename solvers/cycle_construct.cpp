@@ -43,8 +43,9 @@ void nearest_neighbour_cycle(const CycleProblem& problem, int start, std::vector
   cycle.push_back(here);
   for (int step = 1; step < n; ++step) {
     int next = -1;
+    const double* costs = problem.row(here);  // dense: read the row directly in this O(n²) loop
     for (int j = 0; j < n; ++j)
-      if (!visited[j] && (next < 0 || problem(here, j) < problem(here, next))) next = j;
+      if (!visited[j] && (next < 0 || costs[j] < costs[next])) next = j;
     visited[next] = 1;
     cycle.push_back(next);
     here = next;

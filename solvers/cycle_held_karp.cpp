@@ -16,6 +16,8 @@ void HeldKarp::reserve(int nodes) {
 void HeldKarp::solve(const CycleProblem& problem, std::vector<int>& cycle) {
   const int n = problem.size();
   assert(n <= max_nodes);
+  assert(problem.dense());  // max_nodes is far below CycleProblem::dense_nodes
+  const double* costs = problem.row(0);  // the n×n local costs, read directly in the hot loop
   cycle.clear();
   if (n == 0) return;
   cycle.push_back(0);
@@ -38,7 +40,7 @@ void HeldKarp::solve(const CycleProblem& problem, std::vector<int>& cycle) {
       for (int next = 0; next < k; ++next) {
         if (set >> next & 1) continue;
         const std::size_t to = (set | std::size_t{1} << next) * k + next;
-        const double via = here + problem(j + 1, next + 1);
+        const double via = here + costs[static_cast<std::size_t>(j + 1) * n + next + 1];
         if (via < best_[to]) {
           best_[to] = via;
           prev_[to] = static_cast<std::int8_t>(j);

@@ -8,6 +8,7 @@ namespace mrta {
 void LocalSearch::load(const CycleProblem& problem) {
   problem_ = &problem;
   n_ = problem.size();
+  costs_ = problem.dense() ? problem.row(0) : nullptr;
   k_ = std::min(neighbour_count, n_ - 1);
   eps_ = 1e-10 * problem.max_cost();
   neighbours_.resize(static_cast<std::size_t>(n_) * k_);

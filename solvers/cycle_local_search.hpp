@@ -48,7 +48,12 @@ class LocalSearch {
  private:
   int next(int node) const { return tour_[pos_[node] + 1 == n_ ? 0 : pos_[node] + 1]; }
   int prev(int node) const { return tour_[pos_[node] == 0 ? n_ - 1 : pos_[node] - 1]; }
-  double cost(int i, int j) const { return (*problem_)(i, j); }
+  // Dense problems' costs are read from their array directly: a branch on
+  // this member predicts perfectly, where the problem's own branch sits
+  // behind a pointer the hot loops would reload.
+  double cost(int i, int j) const {
+    return costs_ ? costs_[static_cast<std::size_t>(i) * n_ + j] : (*problem_)(i, j);
+  }
   std::span<const int> neighbours(int node) const {
     return {neighbours_.data() + static_cast<std::size_t>(node) * k_, static_cast<std::size_t>(k_)};
   }
@@ -65,6 +70,7 @@ class LocalSearch {
   void move_segment(int first, int length, int u, int v, bool reversed);
 
   const CycleProblem* problem_ = nullptr;
+  const double* costs_ = nullptr;  // dense: the n×n costs; sparse: null
   int n_ = 0;
   int k_ = 0;                         // neighbours per node: min(neighbour_count, n-1)
   double eps_ = 0.0;                  // smallest gain that counts

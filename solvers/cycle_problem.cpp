@@ -62,12 +62,16 @@ void CycleProblem::build(const DistanceMatrix& dist, std::span<const int> stops,
   coordinates_.resize(0, 2);
   cost_.resize(static_cast<std::size_t>(n_) * n_);
   double max_real = 0.0;
-  for (int i = 0; i < real; ++i)
-    for (int j = 0; j < real; ++j) {
-      const double d = dist(global_[i], global_[j]);
-      cost_[static_cast<std::size_t>(i) * n_ + j] = d;
-      max_real = std::max(max_real, d);
+  for (int i = 0; i < real; ++i) {
+    double* to = cost_.data() + static_cast<std::size_t>(i) * n_;
+    if (dist.dense()) {  // the matrix's row, read directly: this loop is the O(m²) of small problems
+      const double* from = dist.row(global_[i]);
+      for (int j = 0; j < real; ++j) to[j] = from[global_[j]];
+    } else {
+      for (int j = 0; j < real; ++j) to[j] = dist(global_[i], global_[j]);
     }
+    for (int j = 0; j < real; ++j) max_real = std::max(max_real, to[j]);
+  }
   max_cost_ = max_real;
   if (has_dummy) {
     // A path over the real nodes has real-1 legs, each at most max_real, so
@@ -82,6 +86,11 @@ void CycleProblem::build(const DistanceMatrix& dist, std::span<const int> stops,
     }
     max_cost_ = std::max(max_cost_, big);
   }
+}
+
+double CycleProblem::computed(int i, int j) const {
+  if (i == dummy_ || j == dummy_) return i == j || i == origin_ || j == origin_ ? 0.0 : big_;
+  return (*dist_)(global_[i], global_[j]);
 }
 
 void CycleProblem::read_tour(std::span<const int> cycle, std::vector<int>& stops) const {

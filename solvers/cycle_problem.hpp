@@ -69,10 +69,7 @@ class CycleProblem {
   void read_tour(std::span<const int> cycle, std::vector<int>& stops) const;
 
  private:
-  double computed(int i, int j) const {
-    if (i == dummy_ || j == dummy_) return i == j || i == origin_ || j == origin_ ? 0.0 : big_;
-    return (*dist_)(global_[i], global_[j]);
-  }
+  double computed(int i, int j) const;  // sparse; out of line, so operator() inlines into dense hot loops
 
   bool dense_ = true;
   const DistanceMatrix* dist_ = nullptr;  // sparse: where the costs come from
