@@ -45,14 +45,33 @@ void CycleProblem::build(const DistanceMatrix& dist, std::span<const int> stops,
   if (has_dummy) global_.push_back(-1);
 
   const int real = has_dummy ? n_ - 1 : n_;  // nodes with a place in `dist`
+  dense_ = n_ <= dense_nodes || dist.coordinates() == nullptr;
+  if (!dense_) {
+    dist_ = &dist;
+    cost_.clear();
+    const Points& points = *dist.coordinates();
+    coordinates_.resize(real, 2);
+    for (int i = 0; i < real; ++i) coordinates_.row(i) = points.row(global_[i]);
+    max_cost_ = dist.bound(std::span<const int>(global_.data(), static_cast<std::size_t>(real)));
+    // As below, with the bound in place of the largest distance.
+    big_ = has_dummy ? real * max_cost_ + 1.0 : 0.0;
+    max_cost_ = std::max(max_cost_, big_);
+    return;
+  }
+  dist_ = nullptr;
+  coordinates_.resize(0, 2);
   cost_.resize(static_cast<std::size_t>(n_) * n_);
   double max_real = 0.0;
-  for (int i = 0; i < real; ++i)
-    for (int j = 0; j < real; ++j) {
-      const double d = dist(global_[i], global_[j]);
-      cost_[static_cast<std::size_t>(i) * n_ + j] = d;
-      max_real = std::max(max_real, d);
+  for (int i = 0; i < real; ++i) {
+    double* to = cost_.data() + static_cast<std::size_t>(i) * n_;
+    if (dist.dense()) {  // the matrix's row, read directly: this loop is the O(m²) of small problems
+      const double* from = dist.row(global_[i]);
+      for (int j = 0; j < real; ++j) to[j] = from[global_[j]];
+    } else {
+      for (int j = 0; j < real; ++j) to[j] = dist(global_[i], global_[j]);
     }
+    for (int j = 0; j < real; ++j) max_real = std::max(max_real, to[j]);
+  }
   max_cost_ = max_real;
   if (has_dummy) {
     // A path over the real nodes has real-1 legs, each at most max_real, so
@@ -67,6 +86,11 @@ void CycleProblem::build(const DistanceMatrix& dist, std::span<const int> stops,
     }
     max_cost_ = std::max(max_cost_, big);
   }
+}
+
+double CycleProblem::computed(int i, int j) const {
+  if (i == dummy_ || j == dummy_) return i == j || i == origin_ || j == origin_ ? 0.0 : big_;
+  return (*dist_)(global_[i], global_[j]);
 }
 
 void CycleProblem::read_tour(std::span<const int> cycle, std::vector<int>& stops) const {
