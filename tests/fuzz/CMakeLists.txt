@@ -14,6 +14,20 @@ if(NOT MRTA_FUZZ)
   add_library(mrta_fuzz_replay STATIC ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
 endif()
 
+# The TSPLIB seeds of instance_tsplib are the shared data's instances, read
+# from $MRTA_DATA/tsplib (default ../shared/data/tsplib, as the tests read
+# them), not copies committed here; without them the target starts from its
+# committed findings alone.
+if(DEFINED ENV{MRTA_DATA})
+  set(fuzz_tsplib_seeds $ENV{MRTA_DATA}/tsplib)
+else()
+  set(fuzz_tsplib_seeds ${MRTA_DEFAULT_DATA}/tsplib)
+endif()
+if(NOT IS_DIRECTORY ${fuzz_tsplib_seeds})
+  message(STATUS "fuzz: no TSPLIB seeds in ${fuzz_tsplib_seeds} (set MRTA_DATA); instance_tsplib starts from its findings")
+  set(fuzz_tsplib_seeds "")
+endif()
+
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source IN LISTS fuzz_sources)
   get_filename_component(binary ${source} NAME_WE)
@@ -22,15 +36,19 @@ foreach(source IN LISTS fuzz_sources)
   if(NOT IS_DIRECTORY ${corpus})
     message(FATAL_ERROR "fuzz target ${target} has no seed corpus: add ${corpus}/")
   endif()
+  set(seeds "")
+  if(target STREQUAL "instance_tsplib")
+    set(seeds ${fuzz_tsplib_seeds})
+  endif()
   add_executable(${binary} ${source})
   target_link_libraries(${binary} PRIVATE mrta_fuzz_harness)
   if(MRTA_FUZZ)
     target_link_options(${binary} PRIVATE -fsanitize=fuzzer)
     # -runs=0: run every corpus input once, then stop.
-    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} -runs=0 ${corpus})
+    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} -runs=0 ${corpus} ${seeds})
     if(MRTA_FUZZ_SECONDS GREATER 0)
       add_test(NAME fuzz.${target}.explore
-               COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${binary}> -DCORPUS=${corpus}
+               COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${binary}> -DCORPUS=${corpus} -DSEEDS=${seeds}
                        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/explore/${target} -DSECONDS=${MRTA_FUZZ_SECONDS}
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/explore.cmake)
       math(EXPR explore_timeout "${MRTA_FUZZ_SECONDS} * 2 + 120")
@@ -38,7 +56,7 @@ foreach(source IN LISTS fuzz_sources)
     endif()
   else()
     target_link_libraries(${binary} PRIVATE mrta_fuzz_replay)
-    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} ${corpus})
+    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} ${corpus} ${seeds})
   endif()
   set_tests_properties(fuzz.${target}.corpus PROPERTIES TIMEOUT 300)
 endforeach()
