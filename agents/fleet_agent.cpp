@@ -5,12 +5,19 @@
 //   H = encoder(x·We + be)                    `layers` pre-LN encoder layers over the waypoints
 //   Ĥ = n(H)
 //   t_k = [robot features_k, code(k, K)]      the env's tokens (env/features.hpp), then
-//                                             cos, sin(2π·j·k/K) for j = 1..harmonics, and 1/K
+//                                             cos, sin(2π·j·k/K) for j = 1..harmonics, and 1/K,
+//                                             then with seeds=kmeans robot k's k-means seed
+//                                             (agents/kmeans_seeds.hpp: centroid, offset, share)
 //   R = t·Wr + br
 //   `robot_layers` times:                     robots look at the waypoints, then at each other
 //     R = R + MHA(n(R) -> Ĥ);  R = R + MHSA(n(R));  R = R + ff(n(R))
 //   R̂ = n(R)
 //   u(n, k) = ⟨Ĥ_n·Wq, R̂_k·Wk⟩ / √d
+//             − β_m·prior(n, k) with seeds=kmeans: prior how much farther seed k is than
+//               the nearest seed, β_m = softplus([mean_n Ĥ_n, fit_m, log K]·wg + bg) a
+//               per-instance gate, fit_m how tightly the seeds fit (kmeans_seeds.hpp)
+//               (wg = 0, β = 0.3 at init): a fresh agent leans to k-means, and a trained
+//               one can follow the seeds on some instances (clustered) and not on others
 //   logits = clip·tanh(u) for clip > 0 (Kool et al.'s bounded logits), else u
 // Robots with their own docks are told apart by their tokens; where they are
 // interchangeable (free or shared depots) only the code tells them apart. The
@@ -20,13 +27,15 @@
 // obs (M, N, F) + robot tokens (M, K, G) -> logits (M, N, K) for any M, N, K.
 // Init from the seed, in order: the waypoint embedding (Xavier), each encoder
 // layer (Q, K, V, O Xavier; ff He then Xavier), the robot embedding (Xavier),
-// each robot layer (cross Q, K, V, O; self Q, K, V, O; ff), then Wq, Wk (Xavier).
+// each robot layer (cross Q, K, V, O; self Q, K, V, O; ff), then Wq, Wk (Xavier);
+// the gate last (seeds=kmeans only, so checkpoints without seeds keep their layout).
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "agents/agent.hpp"
+#include "agents/kmeans_seeds.hpp"
 #include "agents/layer_norm.hpp"
 #include "agents/linear.hpp"
 #include "agents/registry.hpp"
@@ -47,6 +56,9 @@ constexpr OptionSpec fleet_options[] = {
     {"ff", "128", "hidden units of each feed-forward, 1..4096"},
     {"harmonics", "2", "harmonics of the robots' circle code, 1..16"},
     {"clip", "10", "logits = clip·tanh(u) (0: raw u), 0..100"},
+    {"seeds", "none",
+     "none (robots apart by their circle code) or kmeans (robot tokens get k-means centroids, logits a learned "
+     "distance prior): for free or shared depots"},
 };
 
 struct EncoderLayer {
@@ -73,18 +85,35 @@ int checked_dim(const AgentOptions& options) {
   return dim;
 }
 
+// β at init: a waypoint 3 spreads farther from a seed than from its nearest gets
+// logit −clip·tanh(0.9) ≈ −7 for it, so training starts near the k-means
+// allocation but still explores the waypoints between seeds.
+constexpr double kInitialPriorWeight = 0.3;
+
+double softplus(double z) { return z > 30 ? z : std::log1p(std::exp(z)); }
+double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+
+bool kmeans_seeded(const AgentOptions& options) {
+  const std::string& seeds = options.at("seeds");
+  if (seeds != "none" && seeds != "kmeans")
+    throw Error("agent 'fleet': option seeds='" + seeds + "': expected none or kmeans");
+  return seeds == "kmeans";
+}
+
 class FleetAgent final : public Agent {
  public:
   FleetAgent(const AgentDims& dims, const AgentOptions& options, std::uint64_t seed)
       : Agent("fleet", dims, options),
         harmonics_(int_option("fleet", options, "harmonics", 1, 16)),
         clip_(int_option("fleet", options, "clip", 0, 100)),
+        seeded_(kmeans_seeded(options)),
         embed_(dims.features, checked_dim(options)),
-        robot_embed_(dims.robot_features + 2 * harmonics_ + 1, embed_.outputs()),
+        robot_embed_(dims.robot_features + 2 * harmonics_ + 1 + (seeded_ ? kmeans_seed_count : 0), embed_.outputs()),
         waypoint_norm_(embed_.outputs()),
         robot_norm_(embed_.outputs()),
         query_(embed_.outputs(), embed_.outputs()),
-        key_(embed_.outputs(), embed_.outputs()) {
+        key_(embed_.outputs(), embed_.outputs()),
+        gate_(seeded_ ? embed_.outputs() + 2 : 0, seeded_ ? 1 : 0) {  // sized only when used: checkpoints count every weight
     const int dim = embed_.outputs();
     const int heads = int_option("fleet", options, "heads", 1, 64);
     const int layers = int_option("fleet", options, "layers", 1, 16);
@@ -119,10 +148,14 @@ class FleetAgent final : public Agent {
     add_parameters(robot_norm_.parameters("robot_norm"));
     add_parameters(query_.parameters("query"));
     add_parameters(key_.parameters("key"));
+    if (seeded_) {
+      gate_.bias(0, 0) = std::log(std::expm1(kInitialPriorWeight));  // softplus⁻¹; weights stay 0
+      add_parameters(gate_.parameters("seed_gate"));
+    }
   }
 
  private:
-  // t_k: the env's features of robot k, then its place on the circle, then 1/K.
+  // t_k: the env's features of robot k, then its place on the circle, then 1/K, then its seed.
   void build_tokens(const Batch& robots) {
     const int g = robots.c, k_count = robots.n;
     tokens_.resize(robots.data.rows(), robot_embed_.inputs());
@@ -135,6 +168,31 @@ class FleetAgent final : public Agent {
       }
       tokens_(row, g + 2 * harmonics_) = 1.0 / k_count;
     }
+    if (seeded_) tokens_.rightCols(kmeans_seed_count) = seed_tokens_;
+  }
+
+  // z_m of each instance from its mean waypoint embedding and how its seeds fit.
+  void gate_prior(int instances, int n, int k_count, WorkerPool* pool) {
+    const Eigen::Index d = waypoints_.cols();
+    pooled_.resize(instances, d + 2);
+    for (int m = 0; m < instances; ++m) {
+      pooled_.row(m).head(d) = waypoints_.middleRows(m * n, n).colwise().mean();
+      pooled_(m, d) = seed_fit_[static_cast<std::size_t>(m)].log_spread_ratio;
+      pooled_(m, d + 1) = std::log(static_cast<double>(k_count));
+    }
+    gate_.forward_tasks(pooled_, gate_z_, pool);
+  }
+
+  // Each instance's k-means seeds (tokens) and distance prior, from its (x, y) columns.
+  void build_seeds(const Batch& obs, int k_count, WorkerPool* pool) {
+    const int n = obs.n;
+    seed_tokens_.resize(static_cast<Eigen::Index>(obs.m) * k_count, kmeans_seed_count);
+    prior_.resize(obs.data.rows(), k_count);
+    seed_fit_.resize(static_cast<std::size_t>(obs.m));
+    run_tasks(pool, obs.m, [&](int m) {
+      seed_fit_[static_cast<std::size_t>(m)] = kmeans_seeds(
+          obs.data.middleRows(m * n, n), seed_tokens_.middleRows(m * k_count, k_count), prior_.middleRows(m * n, n));
+    });
   }
 
   void forward_impl(const Batch& obs, Batch& logits) override {
@@ -148,6 +206,8 @@ class FleetAgent final : public Agent {
     }
     waypoint_norm_.forward(stream_.back(), waypoints_, pool);
 
+    if (seeded_) build_seeds(obs, k_count, pool);
+    if (seeded_) gate_prior(obs.m, n, k_count, pool);
     build_tokens(robots);
     robot_embed_.forward_tasks(tokens_, robot_stream_[0], pool);
     for (std::size_t l = 0; l < robots_.size(); ++l) {
@@ -164,6 +224,7 @@ class FleetAgent final : public Agent {
     run_tasks(pool, obs.m, [&](int m) {
       auto u = logits.instance(m);
       u.noalias() = scale * q_.middleRows(m * n, n) * k_.middleRows(m * k_count, k_count).transpose();
+      if (seeded_) u -= softplus(gate_z_(m, 0)) * prior_.middleRows(m * n, n);
       if (clip_ > 0) u.array() = clip_ * u.array().tanh();
     });
   }
@@ -176,6 +237,7 @@ class FleetAgent final : public Agent {
     du_.resize(dlogits.data.rows(), dlogits.data.cols());
     dq_.resize(q_.rows(), q_.cols());
     dk_.resize(k_.rows(), k_.cols());
+    gate_dz_.setZero(obs.m, 1);
     run_tasks(pool, obs.m, [&](int m) {
       auto du = du_.middleRows(m * n, n);
       // d(clip·tanh u)/du = clip·(1 − tanh²u) = clip − logit²/clip.
@@ -183,12 +245,22 @@ class FleetAgent final : public Agent {
         du.array() = dlogits.instance(m).array() * (clip_ - logits.instance(m).array().square() / clip_);
       else
         du = dlogits.instance(m);
+      // dL/dz_m = dL/dβ_m · softplus'(z_m), dL/dβ_m = −Σ du ⊙ prior.
+      if (seeded_)
+        gate_dz_(m, 0) = -(du.array() * prior_.middleRows(m * n, n).array()).sum() * sigmoid(gate_z_(m, 0));
       dq_.middleRows(m * n, n).noalias() = scale * du * k_.middleRows(m * k_count, k_count);
       dk_.middleRows(m * k_count, k_count).noalias() = scale * du.transpose() * q_.middleRows(m * n, n);
     });
     query_.gradient_tasks(waypoints_, dq_, pool);
     key_.gradient_tasks(robot_out_, dk_, pool);
-    query_.backward_tasks(dq_, waypoint_grad_, pool);  // dL/dĤ, to which the robot layers add theirs
+    query_.backward_tasks(dq_, waypoint_grad_, pool);  // dL/dĤ, to which the gate and the robot layers add theirs
+    if (seeded_) {
+      gate_.gradient_tasks(pooled_, gate_dz_, pool);
+      gate_.backward_tasks(gate_dz_, pooled_grad_, pool);
+      const Eigen::Index d = waypoints_.cols();
+      for (int m = 0; m < obs.m; ++m)  // the mean spreads dL/dpooled evenly over the instance's waypoints
+        waypoint_grad_.middleRows(m * n, n).rowwise() += pooled_grad_.row(m).head(d) / static_cast<double>(n);
+    }
     key_.backward_tasks(dk_, scratch_, pool);
 
     robot_grad_.setZero(scratch_.rows(), scratch_.cols());
@@ -211,15 +283,20 @@ class FleetAgent final : public Agent {
 
   int harmonics_;
   double clip_;
+  bool seeded_;
   Linear embed_, robot_embed_;
   std::vector<EncoderLayer> encoder_;
   std::vector<RobotLayer> robots_;
   LayerNorm waypoint_norm_, robot_norm_;
   Linear query_, key_;
+  Linear gate_;  // seeds=kmeans: z_m = [mean_n Ĥ_n, fit_m, log K]·wg + bg, β_m = softplus(z_m)
   std::vector<RowMatrix> stream_, robot_stream_;  // residual streams entering each layer; back(): after the last
   RowMatrix waypoints_, tokens_, robot_out_;       // Ĥ, t, R̂
   RowMatrix q_, k_, du_, dq_, dk_;
   RowMatrix waypoint_grad_, robot_grad_, grad_, scratch_;
+  RowMatrix seed_tokens_, prior_;                 // (M·K)×5 seeds, (M·N)×K prior
+  RowMatrix pooled_, gate_z_, gate_dz_, pooled_grad_;  // M×(d+2), M×1, M×1, M×(d+2)
+  std::vector<SeedFit> seed_fit_;                      // per instance
 };
 
 }  // namespace

@@ -1,11 +1,12 @@
-// `mrta bench paper|generalisation|minmax|classic|dan [--repetitions R] [--instances N]
-//   [--tsplib DIR] [--agent SPEC]... [--no-shipped] [--quick] [--refine BUDGET]
+// `mrta bench paper|generalisation|minmax|classic|dan [--repetitions R] [--instances N] [--cells NxM,...]
+//   [--tsplib DIR] [--agent SPEC]... [--no-shipped] [--force] [--quick] [--refine BUDGET]
 //   [--search-budget BUDGET] [--search-runs N] [--threads T] [--out DIR] [--quiet]`
 // Prints the suite's Markdown table and writes DIR/<suite>.csv, DIR/<suite>.md
 // (headed by the command, the date, the machine and the build) and
 // DIR/<suite>.svg, the table as a bar chart of % above search (`mrta plot bench`).
 #include <fmt/chrono.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -31,9 +32,11 @@ struct BenchArgs {
   std::string suite;
   int repetitions = 0;
   int instances = 0;  // dan
+  std::vector<std::string> cells;  // dan: "NxM"
   std::string tsplib;
   std::vector<std::string> agents;
   bool no_shipped = false;
+  bool force = false;
   bool quick = false;
   std::string refine;  // empty: the suite's default_refine
   std::string search_budget = "1000";
@@ -66,8 +69,10 @@ std::string command_line(const BenchArgs& args) {
                                 : fmt::format("--repetitions {}", args.repetitions);
   std::string line = fmt::format("mrta bench {} {} --refine {} --search-budget {} --search-runs {}", args.suite,
                                  count, args.refine, args.search_budget, args.search_runs);
+  if (!args.cells.empty()) line += " --cells " + fmt::format("{}", fmt::join(args.cells, ","));
   for (const auto& agent : args.agents) line += " --agent " + agent;
   if (args.no_shipped) line += " --no-shipped";
+  if (args.force) line += " --force";
   if (args.quick) line += " --quick";
   return line;
 }
@@ -86,6 +91,22 @@ std::string provenance(const BenchArgs& args, int ranks, int threads) {
       ranks > 1 ? fmt::format("\n- ranks: {} MPI ranks of {} threads each (times are per rank)", ranks, threads) : "", notes);
 }
 
+// "200x20" -> (200, 20); anything else: mrta::Error naming it.
+std::pair<int, int> parse_dan_cell(const std::string& text) {
+  const auto x = text.find('x');
+  try {
+    if (x != std::string::npos) {
+      std::size_t used_n = 0, used_m = 0;
+      const int n = std::stoi(text.substr(0, x), &used_n);
+      const int m = std::stoi(text.substr(x + 1), &used_m);
+      if (used_n == x && used_m == text.size() - x - 1) return {n, m};
+    }
+  } catch (const std::exception&) {
+    // falls through to the error below
+  }
+  throw Error("bench dan: --cells '" + text + "': expected n x m, e.g. 200x20");
+}
+
 }  // namespace
 
 void add_bench(CLI::App& app, distributed::Communicator& job) {
@@ -97,9 +118,13 @@ void add_bench(CLI::App& app, distributed::Communicator& job) {
       ->capture_default_str();
   cmd->add_option("--instances", args->instances, "dan: the first N of DAN's 500 test instances (0: all 500)")
       ->capture_default_str();
+  cmd->add_option("--cells", args->cells, "dan: only these cells of DAN's Table 1, n x m (e.g. 50x5,200x20)")
+      ->delimiter(',');
   cmd->add_option("--tsplib", args->tsplib, "Folder of the TSPLIB .tsp files (default: $MRTA_DATA/tsplib)");
   cmd->add_option("--agent", args->agents, "Also measure this agent (checkpoint, run folder, shipped name); repeatable");
   cmd->add_flag("--no-shipped", args->no_shipped, "Leave out the shipped models");
+  cmd->add_flag("--force", args->force,
+                "Also run agents on cells their training record rules out (rows marked [outside training])");
   cmd->add_flag("--quick", args->quick,
                 "One or two cells (dan: every cell, 2 instances), 2 repetitions, tiny budgets: a smoke test");
   cmd->add_option("--refine", args->refine, "Search budget of each +refine row: rounds or time (default 20; dan 50ms)");
@@ -120,9 +145,11 @@ void add_bench(CLI::App& app, distributed::Communicator& job) {
     bench::SuiteDef def;
     def.repetitions = args->repetitions;
     def.instances = args->instances;
+    for (const auto& cell : args->cells) def.cells.push_back(parse_dan_cell(cell));
     def.tsplib = tsplib_dir(*args);
     def.agents = args->agents;
     def.shipped = !args->no_shipped;
+    def.force = args->force;
     def.quick = args->quick;
     def.threads = args->threads == 0 ? distributed::threads_per_rank() : args->threads;
     def.search_runs = args->search_runs;

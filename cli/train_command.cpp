@@ -1,4 +1,4 @@
-// `mrta train --agent NAME [--agent-option k=v ...] --waypoints N|MIN:MAX --robots K|MIN:MAX --steps S
+// `mrta train --agent NAME [--init-from SPEC] [--agent-option k=v ...] --waypoints N|MIN:MAX --robots K|MIN:MAX --steps S
 //   --batch 32 --lr --lr-schedule constant|cosine --lambda --entropy --baseline batch|instance
 //   [--samples-per-instance S] [--scale-advantage] --objective sum|max --min-per-robot --open
 //   --depot none|first --starts none|random --distribution uniform|clustered|mixed --seed --out DIR [--resume]
@@ -74,6 +74,9 @@ TrainDef def_from_flags(const TrainArgs& args) {
   def.reward.baseline = parse_baseline(args.baseline);
   // The run folder may be resumed from anywhere.
   if (!def.scenario.empty()) def.scenario = std::filesystem::absolute(def.scenario).string();
+  // A checkpoint or run folder by its absolute path; a shipped model's name stays a name.
+  if (!def.init_from.empty() && std::filesystem::exists(def.init_from))
+    def.init_from = std::filesystem::absolute(def.init_from).string();
   for (const auto& option : args.agent_options)
     for (const auto& [key, value] : parse_agent_options(option)) def.agent_options[key] = value;
   return def;
@@ -107,6 +110,7 @@ struct FlagKeys {
 const std::vector<FlagKeys>& recorded_flags() {
   static const std::vector<FlagKeys> table = {
       {"--agent", {"agent"}},
+      {"--init-from", {"init_from"}},
       {"--waypoints", {"waypoints", "waypoints_max"}},
       {"--robots", {"robots", "robots_max"}},
       {"--batch", {"batch"}},
@@ -176,6 +180,9 @@ void add_train(CLI::App& app, distributed::Communicator& job) {
   auto* cmd = app.add_subcommand("train", "Train an allocation agent with REINFORCE on seeded instances, or on one map");
   add_config_option(*cmd, args->config);  // a run folder's config.toml repeats its run
   cmd->add_option("--agent", d.agent, "Agent to train (see `mrta agents`)")->capture_default_str();
+  cmd->add_option("--init-from", d.init_from,
+                  "Start from these weights (checkpoint, run folder or shipped model of the same agent): parameters "
+                  "it lacks keep their init, a weight with more inputs gets zeros for the new ones");
   cmd->add_option("--agent-option", args->agent_options, "Agent option key=value (repeatable), e.g. hidden=64");
   cmd->add_option("--waypoints,-n", args->waypoints, "Waypoints N per training instance, or MIN:MAX drawn per step")
       ->capture_default_str();
@@ -274,6 +281,9 @@ void add_train(CLI::App& app, distributed::Communicator& job) {
         },
         &job);
     if (distances) distances->finish(fmt::format("for {} sites", sites));
+    if (const auto& warm = trainer.warm_start_counts(); warm && !quiet)
+      std::cerr << fmt::format("init from {}: {} parameters copied, {} grown, {} fresh\n", def.init_from, warm->copied,
+                               warm->grown, warm->fresh);
     if (const SitePool* sites = trainer.sites(); sites && !quiet)
       std::cerr << fmt::format("map {}: {} sites, {} distances\n", sites->name, sites->size(), def.distance);
     Progress progress("train " + def.agent, def.steps, stderr, quiet);

@@ -33,6 +33,7 @@ TrainStarts parse_train_starts(std::string_view name);  // "none" | "random"; el
 struct TrainDef {
   std::string agent = "moe";             // registered agent name
   AgentOptions agent_options;            // its options; missing keys take the agent's defaults
+  std::string init_from;                 // start from these weights (learners/warm_start.hpp); empty: seeded init
   int waypoints = 50;                    // N of the generated training instances
   int waypoints_max = 0;                 // > waypoints: N drawn per step uniformly from [waypoints, waypoints_max]
   int steps = 1000;                      // policy updates (one batch each)

@@ -19,6 +19,7 @@
 #include "env/mincut.hpp"
 #include "env/rng.hpp"
 #include "env/rollout/map_sites.hpp"
+#include "learners/agent_allocator.hpp"
 #include "learners/reward.hpp"
 #include "learners/run_lock.hpp"
 #include "solvers/allocator.hpp"
@@ -292,7 +293,8 @@ std::string train_def_json(const TrainDef& def) {
             {"scale_advantage", def.reward.scale_advantage},
             {"entropy", def.entropy},
             {"lr_schedule", def.lr_schedule},
-            {"gradient_chunk", def.gradient_chunk}};
+            {"gradient_chunk", def.gradient_chunk},
+            {"init_from", def.init_from}};
   return j.dump(2) + "\n";
 }
 
@@ -305,6 +307,7 @@ std::string train_def_toml(const TrainDef& def) {
     if (on) line(key, "true");  // a flag left off stays off
   };
   line("agent", quoted(def.agent));
+  if (!def.init_from.empty()) line("init-from", quoted(def.init_from));
   if (!def.agent_options.empty()) {
     std::string list;
     for (const auto& [key, value] : def.agent_options) list += (list.empty() ? "" : ", ") + quoted(key + "=" + value);
@@ -395,6 +398,7 @@ TrainDef read_train_def(const fs::path& path) {
     def.lr_schedule = j.value("lr_schedule", def.lr_schedule);
     // Runs from before gradient chunks took the whole batch at once.
     def.gradient_chunk = j.value("gradient_chunk", 0);
+    def.init_from = j.value("init_from", def.init_from);
   } catch (const json::exception& e) {
     throw Error(path.string() + ": not an mrta training config: " + e.what());
   } catch (const Error& e) {
@@ -424,6 +428,12 @@ Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, di
       throw Error(fmt::format("train: {} ranks for {} gradient chunks (--batch {} in chunks of {}): give at most {} "
                               "ranks, or a smaller --gradient-chunk",
                               job_.size(), chunks, def_.batch, pass_.chunk(), chunks));
+  }
+  // A warm start replaces the seeded init before anything reads the weights
+  // (again on resume: a run killed before its first checkpoint restarts from it).
+  if (!def_.init_from.empty()) {
+    const auto source = resolve_agent(def_.init_from, default_models_dir());
+    warm_start_ = warm_start(*agent_, *source, def_.init_from);
   }
   agent_->set_workers(&agent_workers_);
   agent_->set_trained_for(trained_for_);

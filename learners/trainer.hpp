@@ -36,6 +36,7 @@
 #include "learners/metrics.hpp"
 #include "learners/progress.hpp"
 #include "learners/train_def.hpp"
+#include "learners/warm_start.hpp"
 #include "solvers/allocator.hpp"
 
 namespace mrta {
@@ -89,6 +90,8 @@ class Trainer {
   // Greedy decoding of the fixed validation set (the mean over its cells), and kmeans on the same set.
   Evaluation validate();
   const Evaluation& kmeans() const { return kmeans_; }
+  // What --init-from set (none without it).
+  const std::optional<WarmStartCounts>& warm_start_counts() const { return warm_start_; }
   // Any allocator on the same validation set, seeded with validation_seed.
   Evaluation evaluate_allocator(Allocator& allocator);
   const std::vector<ValidationCell>& validation_cells() const { return cells_; }
@@ -131,6 +134,7 @@ class Trainer {
   distributed::Communicator& job_;
   WorkerPool agent_workers_;  // the agent's forward and backward; declared first, so it outlives the agent
   std::unique_ptr<Agent> agent_;
+  std::optional<WarmStartCounts> warm_start_;
   TrainedFor trained_for_;
   std::shared_ptr<const SitePool> sites_;  // the map's sites (training on a scenario), else null
   TaskAllocationEnv env_;

@@ -14,7 +14,7 @@ namespace {
 // Each repetition of an agent is one draw from its policy, not the best of many.
 class PolicySample final : public Allocator {
  public:
-  explicit PolicySample(std::unique_ptr<Agent> agent) : agent_(std::move(agent)) {}
+  PolicySample(std::unique_ptr<Agent> agent, bool force) : agent_(std::move(agent), InferenceDef{.force = force}) {}
   std::string_view name() const override { return agent_.name(); }
   void set_docks(const Points& docks) override { agent_.set_docks(docks); }
   std::vector<int> allocate(const Points& points, const ProblemDef& problem, std::uint64_t seed) override {
@@ -28,8 +28,8 @@ class PolicySample final : public Allocator {
 std::unique_ptr<Allocator> make_method_allocator(const Method& method) {
   if (!method.agent.empty()) {
     auto agent = resolve_agent(method.agent, default_models_dir());
-    if (method.sample) return std::make_unique<PolicySample>(std::move(agent));
-    return std::make_unique<AgentAllocator>(std::move(agent), InferenceDef{.augment = method.augment});
+    if (method.sample) return std::make_unique<PolicySample>(std::move(agent), method.force);
+    return std::make_unique<AgentAllocator>(std::move(agent), InferenceDef{.augment = method.augment, .force = method.force});
   }
   if (method.allocator == "search") return std::make_unique<SearchAllocator>(method.search);
   return make_allocator(method.allocator);

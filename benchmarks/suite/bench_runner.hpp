@@ -31,6 +31,7 @@ struct Method {
   bool sample = true;                  // agent: each repetition one policy sample; false: greedy
   int samples = 0;                     // agent, sample false: > 1 = best of this many samples (SolveDef::samples)
   int augment = 1;                     // agent: views of the unit square (1 or 8), `samples` candidates each
+  bool force = false;                  // agent: run although its training record rules the cell out
   std::optional<SearchBudget> refine;  // then route-to-route search with this budget
   SearchBudget search{1000, 0.0};      // allocator "search": its own budget
 };

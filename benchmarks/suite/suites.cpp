@@ -84,39 +84,55 @@ ProblemDef problem_of(int robots, Objective objective, bool shared_depot) {
   return problem;
 }
 
-// Whether the agent behind `spec` can be asked for `problem` on N waypoints without --force.
-bool agent_fits(const std::string& spec, const ProblemDef& problem, int waypoints) {
-  return fits_problem(*resolve_agent(spec, default_models_dir()), problem, waypoints);
+// An agent to measure in a cell: its spec, the label of its rows, and whether
+// it runs outside its training record (bench --force).
+struct AgentPick {
+  std::string spec, label;
+  bool force = false;
+};
+
+std::string agent_label(const std::string& spec) { return std::filesystem::path(spec).stem().string(); }
+
+// `spec` if its training fits the cell; with --force also a misfit that can
+// still be asked for the cell's K, labelled as such; else nothing.
+void pick_agent(const SuiteDef& def, const std::string& spec, const ProblemDef& problem, int waypoints,
+                std::vector<AgentPick>& picks) {
+  const auto agent = resolve_agent(spec, default_models_dir());
+  if (fits_problem(*agent, problem, waypoints))
+    picks.push_back({spec, agent_label(spec), false});
+  else if (def.force && (agent->any_robots() || agent->dims().robots == problem.robots))
+    picks.push_back({spec, agent_label(spec) + " [outside training]", true});
 }
 
 // The agents for a cell: the shipped moe models trained at each of `trained_at`
 // waypoints for its K and the shipped models for any K, where their training
-// fits the cell, then the user's agents that fit it.
-std::vector<std::string> agents_for(const SuiteDef& def, const ProblemDef& problem, int waypoints,
-                                    const std::vector<int>& trained_at) {
-  std::vector<std::string> specs;
+// fits the cell (or, with --force, also where it does not), then the user's agents.
+std::vector<AgentPick> agents_for(const SuiteDef& def, const ProblemDef& problem, int waypoints,
+                                  const std::vector<int>& trained_at) {
+  std::vector<AgentPick> picks;
   if (def.shipped) {
     for (int n : trained_at) {
       const std::string name = fmt::format("moe-n{}-k{}", n, problem.robots);
-      if (std::filesystem::exists(default_models_dir() / (name + ".agent")) && agent_fits(name, problem, waypoints))
-        specs.push_back(name);
+      if (std::filesystem::exists(default_models_dir() / (name + ".agent"))) pick_agent(def, name, problem, waypoints, picks);
     }
     for (const auto& model : shipped_models(default_models_dir()))
-      if (!model.stem().string().starts_with("moe-") && agent_fits(model.string(), problem, waypoints))
-        specs.push_back(model.stem().string());
+      if (!model.stem().string().starts_with("moe-")) pick_agent(def, model.stem().string(), problem, waypoints, picks);
   }
-  for (const auto& spec : def.agents)
-    if (agent_fits(spec, problem, waypoints)) specs.push_back(spec);
-  return specs;
+  for (const auto& spec : def.agents) pick_agent(def, spec, problem, waypoints, picks);
+  return picks;
 }
 
-std::string agent_label(const std::string& spec) { return std::filesystem::path(spec).stem().string(); }
+Method agent_method(const std::string& label, const AgentPick& pick, bool sample) {
+  Method m = bench::agent_method(label, pick.spec, sample);
+  m.force = pick.force;
+  return m;
+}
 
 // Every baseline and agent, each alone and (with refine) followed by search.
-std::vector<Method> methods_for(const SuiteDef& def, const std::vector<std::string>& agents, bool refine) {
+std::vector<Method> methods_for(const SuiteDef& def, const std::vector<AgentPick>& agents, bool refine) {
   std::vector<Method> plain;
   for (const auto& name : baselines) plain.push_back(allocator_method(name, name));
-  for (const auto& spec : agents) plain.push_back(agent_method(agent_label(spec), spec, true));
+  for (const auto& pick : agents) plain.push_back(agent_method(pick.label, pick, true));
   std::vector<Method> all;
   for (const Method& m : plain) {
     all.push_back(m);
@@ -175,8 +191,8 @@ std::vector<CellPlan> generalisation_plans(const SuiteDef& def) {
     CellPlan plan;
     plan.cell = uniform_cell("generalisation", n, problem_of(3, Objective::sum, false));
     plan.methods.push_back(allocator_method("kmeans", "kmeans"));
-    for (const auto& spec : agents_for(def, plan.cell.problem, n, {50, 100}))
-      plan.methods.push_back(agent_method(agent_label(spec) + " (greedy)", spec, false));
+    for (const auto& pick : agents_for(def, plan.cell.problem, n, {50, 100}))
+      plan.methods.push_back(agent_method(pick.label + " (greedy)", pick, false));
     plan.repetitions = repetitions_or(def, 20);
     plans.push_back(std::move(plan));
   }
@@ -244,24 +260,33 @@ std::vector<CellPlan> dan_plans(const SuiteDef& def) {
   if (def.instances < 0 || def.instances > dan_test_size)
     throw Error(fmt::format("bench dan: --instances must be 1..{} (DAN's test set), got {}", dan_test_size,
                             def.instances));
+  for (const auto& cell : def.cells)
+    if (std::find(dan_cells.begin(), dan_cells.end(), cell) == dan_cells.end()) {
+      std::string known;
+      for (auto [n, m] : dan_cells) known += fmt::format("{}{}x{}", known.empty() ? "" : ", ", n, m);
+      throw Error(fmt::format("bench dan: --cells {}x{} is not a cell of DAN's Table 1 ({})", cell.first, cell.second,
+                              known));
+    }
   const int instances = def.quick ? 2 : def.instances > 0 ? def.instances : dan_test_size;
   std::vector<CellPlan> plans;
   for (auto [n, m] : dan_cells) {
+    if (!def.cells.empty() && std::find(def.cells.begin(), def.cells.end(), std::pair{n, m}) == def.cells.end())
+      continue;
     CellPlan plan;
     plan.cell = dan_cell(n, problem_of(m, Objective::max, true));
     plan.methods = methods_for(def, {}, true);
-    for (const auto& spec : agents_for(def, plan.cell.problem, n, {})) {
-      const std::string label = agent_label(spec);
-      plan.methods.push_back(agent_method(label + " (greedy)", spec, false));
-      Method best = agent_method(fmt::format("{} (best of {})", label, dan_samples), spec, false);
+    for (const auto& pick : agents_for(def, plan.cell.problem, n, {})) {
+      const std::string& label = pick.label;
+      plan.methods.push_back(agent_method(label + " (greedy)", pick, false));
+      Method best = agent_method(fmt::format("{} (best of {})", label, dan_samples), pick, false);
       best.samples = dan_samples;
       plan.methods.push_back(best);
       // The same 64 plans as 8 samples in each of the unit square's 8 symmetric views (POMO's augmentation).
-      Method views = agent_method(fmt::format("{} (8 views x {})", label, dan_samples / 8), spec, false);
+      Method views = agent_method(fmt::format("{} (8 views x {})", label, dan_samples / 8), pick, false);
       views.samples = dan_samples / 8;
       views.augment = 8;
       plan.methods.push_back(views);
-      Method refined = agent_method(label + " (greedy)+refine", spec, false);
+      Method refined = agent_method(label + " (greedy)+refine", pick, false);
       refined.refine = def.refine;
       plan.methods.push_back(refined);
     }
@@ -279,6 +304,7 @@ std::vector<CellPlan> dan_plans(const SuiteDef& def) {
 std::vector<CellPlan> plans_of(const std::string& name, const SuiteDef& def) {
   if (name != "dan" && def.instances != 0)
     throw Error("bench " + name + ": --instances is for the dan suite; the others repeat with --repetitions");
+  if (name != "dan" && !def.cells.empty()) throw Error("bench " + name + ": --cells is for the dan suite");
   if (name == "dan") return dan_plans(def);
   if (name == "paper") return paper_plans(def);
   if (name == "generalisation") return generalisation_plans(def);

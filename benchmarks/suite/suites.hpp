@@ -36,9 +36,11 @@ struct SuiteDef {
   int repetitions = 0;                 // 0: the suite's default (paper, minmax, classic 65; generalisation 20);
                                        // dan: must stay 0
   int instances = 0;                   // dan only: the first N of DAN's 500 test instances (0: all)
+  std::vector<std::pair<int, int>> cells;  // dan only: the (n, m) cells of Table 1 to run (empty: all six)
   std::filesystem::path tsplib;        // folder with the .tsp files
   std::vector<std::string> agents;     // --agent specs, added to the shipped models
   bool shipped = true;                 // the shipped moe models whose K (and N) fit the cell
+  bool force = false;                  // also the agents whose training record rules a cell out, labelled so
   bool quick = false;
   SearchBudget refine{20, 0.0};        // budget of each +refine row's search (default_refine)
   SearchBudget search{1000, 0.0};      // budget of each run of the search reference

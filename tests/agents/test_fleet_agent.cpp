@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <numeric>
+#include <set>
 
 #include "agent_testing.hpp"
 #include "agents/registry.hpp"
 #include "env/error.hpp"
+#include "env/generators.hpp"
 #include "test_support.hpp"
 
 namespace mrta {
@@ -79,7 +81,68 @@ TEST(FleetAgent, LogitsStayWithinTheClip) {
   EXPECT_LE(agent->forward(in.obs, in.robots).data.cwiseAbs().maxCoeff(), 2.0);
 }
 
+TEST(FleetAgent, KMeansSeedsHaveCheckedGradientsForAnyK) {
+  auto options = test::small_options("fleet");
+  options["seeds"] = "kmeans";
+  const auto agent = make_agent("fleet", {}, options, 11);
+  Pcg64 rng(12);
+  for (const ParamRef& p : agent->parameters()) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
+  for (int k : {1, 3, 8}) {
+    const auto in = test::random_input(*agent, 2, 6, k, rng);
+    Batch r(2, 6, k);
+    r.data = test::random_matrix(12, k, rng);
+    test::expect_agent_gradients(*agent, in, r, "seeds=kmeans K=" + std::to_string(k) + ": ");
+  }
+}
+
+TEST(FleetAgent, KMeansSeedsGiveTheSameBitsOnAnyNumberOfThreads) {
+  Pcg64 rng(15);
+  const AgentOptions options{{"seeds", "kmeans"}};
+  const auto in = test::random_input(*make_agent("fleet", {}, options), 5, 90, 4, rng);
+  Batch r(5, 90, 4);
+  r.data = test::random_matrix(450, 4, rng);
+  auto run = [&](WorkerPool* pool) {
+    auto agent = make_agent("fleet", {}, options, 16);
+    for (const ParamRef& p : agent->parameters())
+      if (p.name == "seed_gate.weight") p.value->setConstant(0.05);  // the gate's path to the encoder carries gradient
+    agent->set_workers(pool);
+    std::vector<RowMatrix> out{agent->forward(in.obs, in.robots).data};
+    agent->backward(r);
+    for (const ParamRef& p : agent->parameters()) out.push_back(*p.grad);
+    return out;
+  };
+  const auto alone = run(nullptr);
+  for (int threads : {2, 3}) {
+    WorkerPool pool(threads);
+    const auto pooled = run(&pool);
+    for (std::size_t i = 0; i < alone.size(); ++i)
+      EXPECT_TRUE(pooled[i] == alone[i]) << threads << " threads, output " << i;
+  }
+}
+
+TEST(FleetAgent, AStrongSeedPriorAllocatesSeparatedBlobsOneRobotEach) {
+  const auto agent = make_agent("fleet", {}, {{"seeds", "kmeans"}}, 13);
+  for (const ParamRef& p : agent->parameters())
+    if (p.name == "seed_gate.bias") (*p.value)(0, 0) = 50.0;  // β = softplus(50) ≈ 50 on every instance
+  const Instance blobs = clustered_instance(60, 14, {3, 0.01});
+  Batch obs(1, 60, agent->dims().features);
+  const ProblemDef problem;
+  waypoint_features(agent->waypoint_layout(), blobs.waypoints, problem, Points(0, 2), obs.instance(0));
+  const Batch robots(1, 3, robot_feature_count());
+  const RowMatrix logits = agent->forward(obs, robots).data;
+  std::vector<Eigen::Index> choice(60);
+  for (int n = 0; n < 60; ++n) logits.row(n).maxCoeff(&choice[n]);
+  for (int a = 0; a < 60; ++a)
+    for (int b = a + 1; b < 60; ++b) {
+      if ((blobs.waypoints.row(a) - blobs.waypoints.row(b)).norm() < 0.05) {
+        EXPECT_EQ(choice[a], choice[b]) << a << " and " << b;
+      }
+    }
+  EXPECT_EQ(std::set<Eigen::Index>(choice.begin(), choice.end()).size(), 3u);
+}
+
 TEST(FleetAgent, BadOptionsAreErrorsNamingThem) {
+  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"seeds", "dbscan"}}); }).find("seeds"), std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"dim", "6"}, {"heads", "4"}}); }).find("divisible"),
             std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"harmonics", "0"}}); }).find("harmonics"), std::string::npos);

@@ -154,6 +154,42 @@ TEST(BenchCommand, DanQuickHasEveryCellMethodAgentAndPublishedRow) {
   std::filesystem::remove_all(dir);
 }
 
+// --cells runs only the cells named; --force adds an agent outside its
+// training record (a K=5 model on K=10 cannot run: its K is fixed; an any-K
+// model trained for K 2..3 can), its rows marked.
+TEST(BenchCommand, DanCellsAndForceChooseWhatRuns) {
+  const auto dir = test::scratch_dir("bench-dan-cells");
+  const auto trained = test::run_cli("train --agent fleet --agent-option dim=8,heads=2,ff=8,layers=1,robot_layers=1 "
+                                     "--waypoints 20 --robots 2:3 --batch 4 --objective max --depot first "
+                                     "--validation-size 4 --validate-every 2 --checkpoint-every 2 --steps 2 --quiet "
+                                     "--out '" + (dir / "k23").string() + "'");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  const std::string agent = " --quick --quiet --no-shipped --agent '" + (dir / "k23").string() + "'";
+  const auto plain = dir / "plain", forced = dir / "forced";
+  ASSERT_EQ(test::run_cli("bench dan --cells 50x10 " + agent + " --out '" + plain.string() + "'").exit_code, 0);
+  const auto r = test::run_cli("bench dan --cells 50x10,200x20 --force" + agent + " --out '" + forced.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plain_rows = bench_rows(read(plain / "dan.csv")), forced_rows = bench_rows(read(forced / "dan.csv"));
+  for (const auto& [key, row] : plain_rows) {
+    EXPECT_EQ(std::get<0>(key), 50);
+    EXPECT_EQ(std::get<1>(key), 10);
+    EXPECT_EQ(std::get<2>(key).find("k23"), std::string::npos) << "K=10 is outside its record: " << std::get<2>(key);
+  }
+  EXPECT_EQ(plain_rows.count({50, 10, "kmeans"}), 1u);
+  EXPECT_EQ(forced_rows.count({50, 5, "kmeans"}), 0u);
+  for (auto [n, m] : std::vector<std::pair<int, int>>{{50, 10}, {200, 20}}) {
+    for (const char* method : {"k23 [outside training] (greedy)", "k23 [outside training] (best of 64)",
+                               "k23 [outside training] (greedy)+refine"}) {
+      const auto it = forced_rows.find({n, m, method});
+      ASSERT_NE(it, forced_rows.end()) << n << "x" << m << " " << method;
+      EXPECT_GT(std::stod(it->second.at("mean_cost")), 0.5);
+    }
+  }
+  EXPECT_NE(read(forced / "dan.md").find("--cells 50x10,200x20 --agent"), std::string::npos);
+  EXPECT_NE(read(forced / "dan.md").find("--force"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(BenchCommand, DanCountsInstancesNotRepetitions) {
   const auto out = test::scratch_dir("bench-dan-bad");
   const std::string to = " --quiet --out " + out.string();
@@ -162,6 +198,9 @@ TEST(BenchCommand, DanCountsInstancesNotRepetitions) {
   expect_bad_input("bench dan --instances -1" + to, "got -1");
   expect_bad_input("bench generalisation --instances 5" + to, "--instances is for the dan suite");
   expect_bad_input("bench dan --quick --agent no-such-model" + to, "no-such-model");
+  expect_bad_input("bench dan --quick --cells 50x7" + to, "--cells 50x7 is not a cell of DAN's Table 1 (50x5, 50x10");
+  expect_bad_input("bench dan --quick --cells 50by5" + to, "--cells '50by5': expected n x m");
+  expect_bad_input("bench paper --quick --cells 50x5" + to, "--cells is for the dan suite");
   EXPECT_FALSE(std::filesystem::exists(out / "dan.csv"));
 }
 

@@ -171,6 +171,39 @@ TEST(TrainCommand, ResumeRefusesAnotherValueForARecordedFlag) {
   std::filesystem::remove_all(dir.parent_path());
 }
 
+// --init-from: a run starts from another run's weights (the same agent, here
+// with more inputs), records where they came from, resumes with them, and a
+// source that does not fit is exit 2 before any run folder is made.
+TEST(TrainCommand, InitFromStartsFromAnotherRunsWeights) {
+  const auto dir = test::scratch_dir("train-init-from");
+  const std::string fleet = "train --agent fleet --agent-option dim=8,heads=2,ff=8,layers=1,robot_layers=1 "
+                            "--waypoints 12 --robots 2:3 --batch 4 --validation-size 4 --validate-every 2 "
+                            "--checkpoint-every 2 --quiet ";
+  ASSERT_EQ(run_cli(fleet + "--steps 2 --out '" + (dir / "source").string() + "'").exit_code, 0);
+  const auto warm = run_cli(fleet + "--agent-option seeds=kmeans --steps 2 --init-from '" + (dir / "source").string() +
+                            "' --out '" + (dir / "warm").string() + "'");
+  ASSERT_EQ(warm.exit_code, 0) << warm.err;
+  const auto config = nlohmann::json::parse(std::ifstream(dir / "warm" / "config.json"));
+  EXPECT_EQ(config.at("init_from"), std::filesystem::absolute(dir / "source").string());
+  std::ifstream toml(dir / "warm" / "config.toml");
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(toml), {}).find("init-from = "), std::string::npos);
+  const auto resumed = run_cli("train --resume --steps 4 --quiet --out '" + (dir / "warm").string() + "'");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto other = run_cli("train --resume --steps 6 --quiet --init-from minsum --out '" + (dir / "warm").string() + "'");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("--init-from"), std::string::npos) << other.err;
+
+  // Wider weights, another agent, or nothing there: exit 2 and no run folder.
+  for (const std::string& source : {"'" + (dir / "source").string() + "' --agent-option dim=16",
+                                    std::string("moe-n50-k3"), std::string("no-such-model")}) {
+    const auto bad = run_cli(fleet + "--steps 2 --init-from " + source + " --out '" + (dir / "bad").string() + "'");
+    EXPECT_EQ(bad.exit_code, 2) << source;
+    EXPECT_NE(bad.err.find("mrta: error:"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad")) << source;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TrainCommand, ARunFoldersConfigTomlRepeatsTheRun) {
   const auto dir = test::scratch_dir("train-config");
   ASSERT_EQ(run_cli("train --agent fleet --agent-option dim=8 --agent-option heads=2 --agent-option ff=8 --waypoints 10:12 "

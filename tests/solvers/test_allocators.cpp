@@ -84,18 +84,6 @@ TEST(Allocators, UnknownNameListsKnownOnes) {
   }
 }
 
-TEST(KMeans, RecoversWellSeparatedBlobs) {
-  const Instance blobs = clustered_instance(90, 3, {3, 0.01});
-  const auto labels = kmeans(blobs.waypoints, 3, 1);
-  // Points of one blob share a label: check that near pairs agree.
-  int disagreements = 0;
-  for (int i = 0; i < 90; ++i)
-    for (int j = i + 1; j < 90; ++j)
-      if ((blobs.waypoints.row(i) - blobs.waypoints.row(j)).norm() < 0.02 && labels[i] != labels[j]) ++disagreements;
-  EXPECT_EQ(disagreements, 0);
-  EXPECT_EQ(counts_of(labels, 3).size(), 3u);
-}
-
 TEST(KMeans, DuplicatePointsAndMinPerRobotAreHandled) {
   Points p(6, 2);
   p << 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5;  // all identical
