@@ -6,18 +6,18 @@
 //   Ĥ = n(H)
 //   t_k = [robot features_k, code(k, K)]      the env's tokens (env/features.hpp), then
 //                                             cos, sin(2π·j·k/K) for j = 1..harmonics, and 1/K,
-//                                             then with seeds=kmeans robot k's k-means seed
-//                                             (agents/kmeans_seeds.hpp: centroid, offset, share)
+//                                             then with seeds robot k's seed
+//                                             (agents/robot_seeds.hpp: centroid, offset, share)
 //   R = t·Wr + br
 //   `robot_layers` times:                     robots look at the waypoints, then at each other
 //     R = R + MHA(n(R) -> Ĥ);  R = R + MHSA(n(R));  R = R + ff(n(R))
 //   R̂ = n(R)
 //   u(n, k) = ⟨Ĥ_n·Wq, R̂_k·Wk⟩ / √d
-//             − β_m·prior(n, k) with seeds=kmeans: prior how much farther seed k is than
-//               the nearest seed, β_m = softplus([mean_n Ĥ_n, fit_m, log K]·wg + bg) a
-//               per-instance gate, fit_m how tightly the seeds fit (kmeans_seeds.hpp)
-//               (wg = 0, β = 0.3 at init): a fresh agent leans to k-means, and a trained
-//               one can follow the seeds on some instances (clustered) and not on others
+//             − β_m·prior(n, k) with seeds: prior 1 where the seeds' clustering did not
+//               give n to k (else 0), β_m = softplus([mean_n Ĥ_n, fit_m, log K]·wg + bg) a
+//               per-instance gate, fit_m how tightly the seeds fit (robot_seeds.hpp)
+//               (wg = 0, β = 1 at init, Wk scaled by 1/10 so u starts near 0): a fresh
+//               agent allocates as its seeds do, and training learns where to depart
 //   logits = clip·tanh(u) for clip > 0 (Kool et al.'s bounded logits), else u
 // Robots with their own docks are told apart by their tokens; where they are
 // interchangeable (free or shared depots) only the code tells them apart. The
@@ -28,14 +28,15 @@
 // Init from the seed, in order: the waypoint embedding (Xavier), each encoder
 // layer (Q, K, V, O Xavier; ff He then Xavier), the robot embedding (Xavier),
 // each robot layer (cross Q, K, V, O; self Q, K, V, O; ff), then Wq, Wk (Xavier);
-// the gate last (seeds=kmeans only, so checkpoints without seeds keep their layout).
+// the gate last (with seeds only, so checkpoints without seeds keep their layout).
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "agents/agent.hpp"
-#include "agents/kmeans_seeds.hpp"
+#include "agents/robot_seeds.hpp"
 #include "agents/layer_norm.hpp"
 #include "agents/linear.hpp"
 #include "agents/registry.hpp"
@@ -57,8 +58,8 @@ constexpr OptionSpec fleet_options[] = {
     {"harmonics", "2", "harmonics of the robots' circle code, 1..16"},
     {"clip", "10", "logits = clip·tanh(u) (0: raw u), 0..100"},
     {"seeds", "none",
-     "none (robots apart by their circle code) or kmeans (robot tokens get k-means centroids, logits a learned "
-     "distance prior): for free or shared depots"},
+     "none (robots apart by their circle code), kmeans or single-link (robot tokens get the parts of that "
+     "clustering, logits a gated prior towards it): for free or shared depots"},
 };
 
 struct EncoderLayer {
@@ -85,19 +86,22 @@ int checked_dim(const AgentOptions& options) {
   return dim;
 }
 
-// β at init: a waypoint 3 spreads farther from a seed than from its nearest gets
-// logit −clip·tanh(0.9) ≈ −7 for it, so training starts near the k-means
-// allocation but still explores the waypoints between seeds.
-constexpr double kInitialPriorWeight = 0.3;
+// β at init: with u near 0 a waypoint's logit is 0 for its seed's robot and
+// −clip·tanh(1) ≈ −7.6 for the others, so a fresh agent samples its seeds'
+// allocation but for about one waypoint in a hundred (K = 10): exploration
+// enough for the instance baseline to see differences.
+constexpr double kInitialPriorWeight = 1.0;
+constexpr double kSeededKeyScale = 0.1;
 
 double softplus(double z) { return z > 30 ? z : std::log1p(std::exp(z)); }
 double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
 
-bool kmeans_seeded(const AgentOptions& options) {
+std::optional<SeedMethod> seed_method(const AgentOptions& options) {
   const std::string& seeds = options.at("seeds");
-  if (seeds != "none" && seeds != "kmeans")
-    throw Error("agent 'fleet': option seeds='" + seeds + "': expected none or kmeans");
-  return seeds == "kmeans";
+  if (seeds == "none") return std::nullopt;
+  if (seeds == "kmeans") return SeedMethod::kmeans;
+  if (seeds == "single-link") return SeedMethod::single_link;
+  throw Error("agent 'fleet': option seeds='" + seeds + "': expected none, kmeans or single-link");
 }
 
 class FleetAgent final : public Agent {
@@ -106,9 +110,10 @@ class FleetAgent final : public Agent {
       : Agent("fleet", dims, options),
         harmonics_(int_option("fleet", options, "harmonics", 1, 16)),
         clip_(int_option("fleet", options, "clip", 0, 100)),
-        seeded_(kmeans_seeded(options)),
+        seeds_(seed_method(options)),
+        seeded_(seeds_.has_value()),
         embed_(dims.features, checked_dim(options)),
-        robot_embed_(dims.robot_features + 2 * harmonics_ + 1 + (seeded_ ? kmeans_seed_count : 0), embed_.outputs()),
+        robot_embed_(dims.robot_features + 2 * harmonics_ + 1 + (seeded_ ? robot_seed_count : 0), embed_.outputs()),
         waypoint_norm_(embed_.outputs()),
         robot_norm_(embed_.outputs()),
         query_(embed_.outputs(), embed_.outputs()),
@@ -128,6 +133,7 @@ class FleetAgent final : public Agent {
     for (int l = 0; l < robot_layers; ++l) robots_.emplace_back(dim, heads, ff, rng);
     query_.init_xavier(rng);
     key_.init_xavier(rng);
+    if (seeded_) key_.weight *= kSeededKeyScale;  // the seeds' prior, not chance, decides a fresh agent's allocation
     stream_.resize(encoder_.size() + 1);
     robot_stream_.resize(robots_.size() + 1);
 
@@ -168,7 +174,7 @@ class FleetAgent final : public Agent {
       }
       tokens_(row, g + 2 * harmonics_) = 1.0 / k_count;
     }
-    if (seeded_) tokens_.rightCols(kmeans_seed_count) = seed_tokens_;
+    if (seeded_) tokens_.rightCols(robot_seed_count) = seed_tokens_;
   }
 
   // z_m of each instance from its mean waypoint embedding and how its seeds fit.
@@ -183,15 +189,15 @@ class FleetAgent final : public Agent {
     gate_.forward_tasks(pooled_, gate_z_, pool);
   }
 
-  // Each instance's k-means seeds (tokens) and distance prior, from its (x, y) columns.
+  // Each instance's seeds (tokens), prior and fit, from its (x, y) columns.
   void build_seeds(const Batch& obs, int k_count, WorkerPool* pool) {
     const int n = obs.n;
-    seed_tokens_.resize(static_cast<Eigen::Index>(obs.m) * k_count, kmeans_seed_count);
+    seed_tokens_.resize(static_cast<Eigen::Index>(obs.m) * k_count, robot_seed_count);
     prior_.resize(obs.data.rows(), k_count);
     seed_fit_.resize(static_cast<std::size_t>(obs.m));
     run_tasks(pool, obs.m, [&](int m) {
-      seed_fit_[static_cast<std::size_t>(m)] = kmeans_seeds(
-          obs.data.middleRows(m * n, n), seed_tokens_.middleRows(m * k_count, k_count), prior_.middleRows(m * n, n));
+      seed_fit_[static_cast<std::size_t>(m)] = robot_seeds(
+          *seeds_, obs.data.middleRows(m * n, n), seed_tokens_.middleRows(m * k_count, k_count), prior_.middleRows(m * n, n));
     });
   }
 
@@ -283,13 +289,14 @@ class FleetAgent final : public Agent {
 
   int harmonics_;
   double clip_;
+  std::optional<SeedMethod> seeds_;
   bool seeded_;
   Linear embed_, robot_embed_;
   std::vector<EncoderLayer> encoder_;
   std::vector<RobotLayer> robots_;
   LayerNorm waypoint_norm_, robot_norm_;
   Linear query_, key_;
-  Linear gate_;  // seeds=kmeans: z_m = [mean_n Ĥ_n, fit_m, log K]·wg + bg, β_m = softplus(z_m)
+  Linear gate_;  // with seeds: z_m = [mean_n Ĥ_n, fit_m, log K]·wg + bg, β_m = softplus(z_m)
   std::vector<RowMatrix> stream_, robot_stream_;  // residual streams entering each layer; back(): after the last
   RowMatrix waypoints_, tokens_, robot_out_;       // Ĥ, t, R̂
   RowMatrix q_, k_, du_, dq_, dk_;

@@ -12,6 +12,7 @@
 #include "solvers/random_allocator.hpp"
 #include "solvers/spectral_allocator.hpp"
 #include "solvers/search_allocator.hpp"
+#include "solvers/single_link_allocator.hpp"
 
 namespace mrta {
 
@@ -34,6 +35,8 @@ const std::map<std::string, Factory, std::less<>>& registry() {
                     [] { return std::make_unique<SpectralAllocator>(); }}},
       {"search", {"k-means, then route-to-route local search over whole plans: the reference solver",
                   [] { return std::make_unique<SearchAllocator>(); }}},
+      {"single-link", {"the minimum spanning tree without its K-1 longest edges (for min-sum with free depots)",
+                       [] { return std::make_unique<SingleLinkAllocator>(); }}},
   };
   return factories;
 }

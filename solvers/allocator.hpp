@@ -71,7 +71,7 @@ std::unique_ptr<Allocator> make_allocator(std::string_view name);
 std::vector<std::string> allocator_names();
 std::string_view allocator_summary(std::string_view name);  // one line; empty for an unknown name
 
-// The frame of the clustering allocators (kmeans, spectral, mincut): `cluster`
+// The frame of the clustering allocators (kmeans, spectral, mincut, single-link): `cluster`
 // labels the allocatable waypoints (a shared depot left out) with robots
 // 0..K-1; the depot gets -1, then min_per_robot is enforced.
 std::vector<int> allocate_by_clustering(const Points& points, const ProblemDef& problem,

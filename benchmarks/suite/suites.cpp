@@ -17,7 +17,7 @@ namespace mrta::bench {
 
 namespace {
 
-const std::vector<std::string> baselines = {"random", "kmeans", "spectral", "mincut"};
+const std::vector<std::string> baselines = {"random", "kmeans", "spectral", "mincut", "single-link"};
 
 // One cell of a suite and everything measured or quoted in it.
 struct CellPlan {

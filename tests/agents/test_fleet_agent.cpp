@@ -10,6 +10,8 @@
 #include "agents/registry.hpp"
 #include "env/error.hpp"
 #include "env/generators.hpp"
+#include "env/kmeans.hpp"
+#include "env/single_linkage.hpp"
 #include "test_support.hpp"
 
 namespace mrta {
@@ -81,7 +83,7 @@ TEST(FleetAgent, LogitsStayWithinTheClip) {
   EXPECT_LE(agent->forward(in.obs, in.robots).data.cwiseAbs().maxCoeff(), 2.0);
 }
 
-TEST(FleetAgent, KMeansSeedsHaveCheckedGradientsForAnyK) {
+TEST(FleetAgent, SeedsHaveCheckedGradientsForAnyK) {
   auto options = test::small_options("fleet");
   options["seeds"] = "kmeans";
   const auto agent = make_agent("fleet", {}, options, 11);
@@ -93,6 +95,13 @@ TEST(FleetAgent, KMeansSeedsHaveCheckedGradientsForAnyK) {
     r.data = test::random_matrix(12, k, rng);
     test::expect_agent_gradients(*agent, in, r, "seeds=kmeans K=" + std::to_string(k) + ": ");
   }
+  options["seeds"] = "single-link";
+  const auto linked = make_agent("fleet", {}, options, 17);
+  for (const ParamRef& p : linked->parameters()) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
+  const auto in = test::random_input(*linked, 2, 7, 3, rng);
+  Batch r(2, 7, 3);
+  r.data = test::random_matrix(14, 3, rng);
+  test::expect_agent_gradients(*linked, in, r, "seeds=single-link: ");
 }
 
 TEST(FleetAgent, KMeansSeedsGiveTheSameBitsOnAnyNumberOfThreads) {
@@ -120,29 +129,31 @@ TEST(FleetAgent, KMeansSeedsGiveTheSameBitsOnAnyNumberOfThreads) {
   }
 }
 
-TEST(FleetAgent, AStrongSeedPriorAllocatesSeparatedBlobsOneRobotEach) {
-  const auto agent = make_agent("fleet", {}, {{"seeds", "kmeans"}}, 13);
-  for (const ParamRef& p : agent->parameters())
-    if (p.name == "seed_gate.bias") (*p.value)(0, 0) = 50.0;  // β = softplus(50) ≈ 50 on every instance
-  const Instance blobs = clustered_instance(60, 14, {3, 0.01});
-  Batch obs(1, 60, agent->dims().features);
-  const ProblemDef problem;
-  waypoint_features(agent->waypoint_layout(), blobs.waypoints, problem, Points(0, 2), obs.instance(0));
-  const Batch robots(1, 3, robot_feature_count());
-  const RowMatrix logits = agent->forward(obs, robots).data;
-  std::vector<Eigen::Index> choice(60);
-  for (int n = 0; n < 60; ++n) logits.row(n).maxCoeff(&choice[n]);
-  for (int a = 0; a < 60; ++a)
-    for (int b = a + 1; b < 60; ++b) {
-      if ((blobs.waypoints.row(a) - blobs.waypoints.row(b)).norm() < 0.05) {
-        EXPECT_EQ(choice[a], choice[b]) << a << " and " << b;
+// A fresh seeded agent allocates greedily as its seeds' clustering does,
+// robot k taking part k, on uniform points and on blobs.
+TEST(FleetAgent, AFreshSeededAgentAllocatesAsItsSeeds) {
+  for (const std::string method : {"kmeans", "single-link"})
+    for (const Instance& instance : {uniform_instance(60, 14), clustered_instance(60, 14, {3, 0.02})}) {
+      const auto agent = make_agent("fleet", {}, {{"seeds", method}}, 13);
+      Batch obs(1, 60, agent->dims().features);
+      waypoint_features(agent->waypoint_layout(), instance.waypoints, ProblemDef{}, Points(0, 2), obs.instance(0));
+      const Batch robots(1, 5, robot_feature_count());
+      const RowMatrix logits = agent->forward(obs, robots).data;
+      const Eigen::MatrixXd xy = instance.waypoints;
+      const std::vector<int> seeds = method == "kmeans" ? kmeans(xy, 5, 1) : single_linkage(xy, 5);
+      int differ = 0;
+      for (int n = 0; n < 60; ++n) {
+        Eigen::Index choice;
+        logits.row(n).maxCoeff(&choice);
+        differ += choice != seeds[static_cast<std::size_t>(n)];
       }
+      EXPECT_EQ(differ, 0) << method << " on " << instance.name;
     }
-  EXPECT_EQ(std::set<Eigen::Index>(choice.begin(), choice.end()).size(), 3u);
 }
 
 TEST(FleetAgent, BadOptionsAreErrorsNamingThem) {
-  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"seeds", "dbscan"}}); }).find("seeds"), std::string::npos);
+  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"seeds", "dbscan"}}); }).find("expected none, kmeans or single-link"),
+            std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"dim", "6"}, {"heads", "4"}}); }).find("divisible"),
             std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"harmonics", "0"}}); }).find("harmonics"), std::string::npos);

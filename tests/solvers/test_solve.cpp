@@ -80,7 +80,7 @@ TEST(Solve, EveryPlannerAndAllocatorWorksAtTheEdgeOfTheRange) {
     for (int c = 0; c < 2; ++c) instance.waypoints(i, c) = (2 * rng.uniform() - 1) * 1e150;
   instance.starts.resize(3, 2);
   instance.starts << 1e150, 1e150, -1e150, 0, 0, -1e150;
-  for (const char* allocator : {"kmeans", "random", "spectral", "mincut", "search", "exact-mtsp"})
+  for (const char* allocator : {"kmeans", "random", "spectral", "mincut", "single-link", "search", "exact-mtsp"})
     for (const char* planner : {"two-opt", "exact", "ils", "nearest"}) {
       SolveDef def;
       def.allocator = allocator;
