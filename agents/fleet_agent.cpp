@@ -16,7 +16,7 @@
 //             − β_m·prior(n, k) with seeds: prior 1 where the seeds' clustering did not
 //               give n to k (else 0), β_m = softplus([mean_n Ĥ_n, fit_m, log K]·wg + bg) a
 //               per-instance gate, fit_m how tightly the seeds fit (robot_seeds.hpp)
-//               (wg = 0, β = 1 at init, Wk scaled by 1/10 so u starts near 0): a fresh
+//               (wg = 0, β = 0.5 at init, Wk scaled by 1/10 so u starts near 0): a fresh
 //               agent allocates as its seeds do, and training learns where to depart
 //   logits = clip·tanh(u) for clip > 0 (Kool et al.'s bounded logits), else u
 // Robots with their own docks are told apart by their tokens; where they are
@@ -36,12 +36,12 @@
 #include <vector>
 
 #include "agents/agent.hpp"
-#include "agents/robot_seeds.hpp"
 #include "agents/layer_norm.hpp"
 #include "agents/linear.hpp"
 #include "agents/registry.hpp"
 #include "agents/residual_attention.hpp"
 #include "agents/residual_feed_forward.hpp"
+#include "agents/robot_seeds.hpp"
 #include "env/error.hpp"
 
 namespace mrta {
@@ -87,10 +87,12 @@ int checked_dim(const AgentOptions& options) {
 }
 
 // β at init: with u near 0 a waypoint's logit is 0 for its seed's robot and
-// −clip·tanh(1) ≈ −7.6 for the others, so a fresh agent samples its seeds'
-// allocation but for about one waypoint in a hundred (K = 10): exploration
-// enough for the instance baseline to see differences.
-constexpr double kInitialPriorWeight = 1.0;
+// −clip·tanh(0.5) ≈ −4.6 for each other, so a fresh agent's greedy allocation
+// is its seeds' and a sample moves about one waypoint in a hundred per other
+// robot: exploration enough for the instance baseline to see differences
+// (at β = 1, −7.6, the samples of an instance were nearly all the same plan
+// and the gradient vanished).
+constexpr double kInitialPriorWeight = 0.5;
 constexpr double kSeededKeyScale = 0.1;
 
 double softplus(double z) { return z > 30 ? z : std::log1p(std::exp(z)); }

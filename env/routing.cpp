@@ -36,8 +36,37 @@ void validate_labels(std::span<const int> labels, const ProblemDef& problem, int
   }
 }
 
+namespace {
+std::uint64_t hash_of(TourEnds ends, std::span<const int> stops) {
+  std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint64_t>(ends.origin + 2) ^ (ends.open ? 1u << 20 : 0u);
+  for (int s : stops) h = (h ^ static_cast<std::uint64_t>(s)) * 1099511628211ull;  // FNV-1a over the stops
+  return h;
+}
+}  // namespace
+
+const Tour* TourMemo::find(TourEnds ends, std::span<const int> stops) const {
+  const std::uint64_t h = hash_of(ends, stops);
+  for (std::size_t e = 0; e < used_; ++e) {
+    const Entry& entry = entries_[e];
+    if (entry.hash == h && entry.ends.origin == ends.origin && entry.ends.open == ends.open &&
+        std::equal(entry.stops.begin(), entry.stops.end(), stops.begin(), stops.end()))
+      return &entry.tour;
+  }
+  return nullptr;
+}
+
+void TourMemo::add(TourEnds ends, std::span<const int> stops, const Tour& tour) {
+  if (used_ == entries_.size()) entries_.emplace_back();
+  Entry& entry = entries_[used_++];
+  entry.hash = hash_of(ends, stops);
+  entry.ends = ends;
+  entry.stops.assign(stops.begin(), stops.end());
+  entry.tour.stops.assign(tour.stops.begin(), tour.stops.end());
+  entry.tour.length = tour.length;
+}
+
 void Router::route(const DistanceMatrix& dist, std::span<const int> labels, const ProblemDef& problem,
-                   std::uint64_t seed, Plan& out) {
+                   std::uint64_t seed, Plan& out, TourMemo* memo) {
   const int waypoints = static_cast<int>(labels.size());
   const int robots = problem.robots;
   out.routes.resize(robots);
@@ -49,12 +78,19 @@ void Router::route(const DistanceMatrix& dist, std::span<const int> labels, cons
   }
 
   out.degenerate = false;
+  if (!planner_->ignores_seed()) memo = nullptr;  // another seed could give another tour
   for (int k = 0; k < robots; ++k) {
     auto& route = out.routes[k];
     if (static_cast<int>(route.size()) < problem.min_per_robot) out.degenerate = true;
-    planner_->plan(dist, route, tour_ends(problem, waypoints, k), derive_seed(seed, k), tour_);
-    route.assign(tour_.stops.begin(), tour_.stops.end());
-    out.route_lengths[k] = tour_.length;
+    const TourEnds ends = tour_ends(problem, waypoints, k);
+    const Tour* tour = memo ? memo->find(ends, route) : nullptr;
+    if (!tour) {
+      planner_->plan(dist, route, ends, derive_seed(seed, k), tour_);
+      if (memo) memo->add(ends, route, tour_);
+      tour = &tour_;
+    }
+    route.assign(tour->stops.begin(), tour->stops.end());
+    out.route_lengths[k] = tour->length;
   }
   out.cost = objective_cost(problem.objective, out.route_lengths);
 }

@@ -35,6 +35,27 @@ TourEnds tour_ends(const ProblemDef& problem, int waypoints, int robot);
 void validate_labels(std::span<const int> labels, const ProblemDef& problem, int waypoints,
                      std::string_view source);
 
+// Tours already planned for one instance, by robot ends and stops. The S
+// samples of an instance in a training step share most robots' subsets, and a
+// planner that ignores its seed gives the same tour for the same subset, so
+// with a memo each subset is planned once and the plans are the same bits.
+class TourMemo {
+ public:
+  void clear() { used_ = 0; }  // keeps the entries' storage for the next instance
+  const Tour* find(TourEnds ends, std::span<const int> stops) const;
+  void add(TourEnds ends, std::span<const int> stops, const Tour& tour);
+
+ private:
+  struct Entry {
+    std::uint64_t hash = 0;
+    TourEnds ends;
+    std::vector<int> stops;
+    Tour tour;
+  };
+  std::vector<Entry> entries_;  // the first used_ are this instance's: at most S·K, so a scan by hash
+  std::size_t used_ = 0;
+};
+
 // Owns one planner and its scratch space; one Router per thread.
 class Router {
  public:
@@ -42,8 +63,10 @@ class Router {
 
   // labels: length N (validated), dist: over N waypoints (+K starts). Robot k's
   // tour is planned with seed derive_seed(seed, k). Writes `out`, reusing its storage.
+  // With a memo (for this instance's distances) and a planner that ignores its
+  // seed, a subset planned before is copied from the memo instead.
   void route(const DistanceMatrix& dist, std::span<const int> labels, const ProblemDef& problem,
-             std::uint64_t seed, Plan& out);
+             std::uint64_t seed, Plan& out, TourMemo* memo = nullptr);
 
   Planner& planner() { return *planner_; }
 

@@ -72,6 +72,7 @@ void TaskAllocationEnv::start_workers() {
   pool_ = std::make_unique<WorkerPool>(std::min(def_.threads > 0 ? def_.threads : cores, def_.batch));
   routers_.clear();
   for (int w = 0; w < pool_->workers(); ++w) routers_.emplace_back(make_planner(def_.planner, def_.planner_options));
+  memos_.assign(static_cast<std::size_t>(pool_->workers()), TourMemo{});
 }
 
 void TaskAllocationEnv::load(std::vector<Instance> instances, const std::vector<std::vector<int>>& chosen) {
@@ -204,21 +205,27 @@ const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch*
 
   pool_->run(instances.count, [&](int i, int) { build_graph(instances.first + i); });
   const std::uint64_t step_seed = derive_seed(observation_.info.seed, steps_++);
-  pool_->run(planned_rows, [&](int row, int worker) {
-    const int r = first_row + row, m = r / samples;
-    const std::span<const int> labels(allocation.row(r).data(), n);
-    routers_[worker].route(distances_[m], labels, problem_, derive_seed(step_seed, r), result_.plans[r]);
+  // One task per instance, its samples in order: they share a memo of the
+  // tours planned, and each row's plan is what planning it alone would give.
+  pool_->run(instances.count, [&](int i, int worker) {
+    const int m = instances.first + i;
+    memos_[worker].clear();
+    for (int r = m * samples; r < (m + 1) * samples; ++r) {
+      const std::span<const int> labels(allocation.row(r).data(), n);
+      routers_[worker].route(distances_[m], labels, problem_, derive_seed(step_seed, r), result_.plans[r],
+                             &memos_[worker]);
 
-    Eigen::MatrixXd& s = assignment_scratch_[r];
-    s.setZero(static_cast<Eigen::Index>(allocatable_rows_.size()), k);
-    for (std::size_t a = 0; a < allocatable_rows_.size(); ++a) {
-      const int i = allocatable_rows_[a];
-      if (probabilities)
-        s.row(a) = probabilities->instance(m).row(i);
-      else
-        s(a, labels[i]) = 1.0;
+      Eigen::MatrixXd& s = assignment_scratch_[r];
+      s.setZero(static_cast<Eigen::Index>(allocatable_rows_.size()), k);
+      for (std::size_t a = 0; a < allocatable_rows_.size(); ++a) {
+        const int w = allocatable_rows_[a];
+        if (probabilities)
+          s.row(a) = probabilities->instance(m).row(w);
+        else
+          s(a, labels[w]) = 1.0;
+      }
+      result_.mincut[r] = mincut_loss(graphs_[m], s);
     }
-    result_.mincut[r] = mincut_loss(graphs_[m], s);
   });
   return result_;
 }

@@ -148,6 +148,7 @@ class TaskAllocationEnv {
   std::vector<int> allocatable_rows_;
   std::unique_ptr<WorkerPool> pool_;  // behind a pointer: the env stays movable
   std::vector<Router> routers_;       // one per worker thread
+  std::vector<TourMemo> memos_;       // one per worker thread: the tours of the instance it plans
   StepResult result_;
   std::vector<Eigen::MatrixXd> assignment_scratch_;  // per instance, Rc's S
 };

@@ -16,6 +16,7 @@ class ExactPlanner final : public CyclePlanner {
  public:
   ExactPlanner() : CyclePlanner(max_stops) {}
   std::string_view name() const override { return "exact"; }
+  bool ignores_seed() const override { return true; }
 
  protected:
   // Reached only past max_stops: 2^n memory makes larger calls a mistake, not a wait.

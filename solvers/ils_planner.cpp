@@ -23,6 +23,7 @@ class IlsPlanner final : public TwoOptPlanner {
   explicit IlsPlanner(const PlannerOptions& options)
       : iterations_(options.ils_iterations), seconds_(options.ils_seconds) {}
   std::string_view name() const override { return "ils"; }
+  bool ignores_seed() const override { return false; }  // its kicks are seeded (and may stop on a clock)
 
  protected:
   void solve_cycle(const CycleProblem& problem, std::uint64_t seed, std::vector<int>& cycle) override {

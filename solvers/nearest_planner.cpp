@@ -11,6 +11,7 @@ class NearestPlanner final : public CyclePlanner {
  public:
   NearestPlanner() : CyclePlanner(3) {}
   std::string_view name() const override { return "nearest"; }
+  bool ignores_seed() const override { return true; }
 
  protected:
   void solve_cycle(const CycleProblem& problem, std::uint64_t, std::vector<int>& cycle) override {

@@ -49,6 +49,10 @@ class Planner {
   virtual void plan(const DistanceMatrix& dist, std::span<const int> stops, TourEnds ends,
                     std::uint64_t seed, Tour& out) = 0;
 
+  // True when plan() ignores its seed: the same stops and ends always give the
+  // same tour, so a caller may reuse one (env/routing.hpp's TourMemo).
+  virtual bool ignores_seed() const { return false; }
+
   Tour plan(const DistanceMatrix& dist, std::span<const int> stops, TourEnds ends = {},
             std::uint64_t seed = 0) {
     Tour tour;

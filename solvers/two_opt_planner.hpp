@@ -46,6 +46,7 @@ class TwoOptPlanner : public CyclePlanner {
 
  protected:
   void solve_cycle(const CycleProblem& problem, std::uint64_t seed, std::vector<int>& cycle) override;
+  bool ignores_seed() const override { return true; }  // its kicks use a fixed seed
 
   // Iterated local search from `best` (the search's current cycle, a local
   // optimum): a double-bridge kick of the best cycle, 2-opt + Or-opt from the

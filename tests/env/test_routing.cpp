@@ -57,6 +57,45 @@ TEST(Router, RoutesFollowLabelsInEveryDepotMode) {
     }
 }
 
+// A memo hands back the tours of subsets planned before: plans of samples
+// sharing some robots' subsets are the same bits as planned alone, in every
+// depot mode (a robot's dock is part of what the memo matches), and a planner
+// whose tours depend on their seed never uses it.
+TEST(Router, AMemoReusesToursWithoutChangingAPlan) {
+  const Instance instance = uniform_instance(40, 9);
+  Points nodes = instance.waypoints;
+  nodes.conservativeResize(43, 2);
+  nodes.bottomRows(3) << 0.0, 0.0, 1.0, 0.0, 0.5, 1.0;
+  const DistanceMatrix dist(nodes);
+  std::vector<std::vector<int>> samples(4, std::vector<int>(40));
+  for (int i = 0; i < 40; ++i) samples[0][i] = i % 3;
+  samples[1] = samples[0];
+  samples[1][7] = (samples[1][7] + 1) % 3;  // robots 1 and 2 change, robot 0 keeps its subset
+  samples[2] = samples[0];
+  for (int i = 0; i < 40; ++i) samples[3][i] = (i + 1) % 3;  // the same three subsets, on other robots
+  for (const char* planner : {"two-opt", "ils"})
+    for (DepotKind depot : {DepotKind::none, DepotKind::shared, DepotKind::starts}) {
+      ProblemDef problem;
+      problem.depot = depot;
+      problem.depot_index = depot == DepotKind::shared ? 4 : -1;
+      Router alone(make_planner(planner)), shared(make_planner(planner));
+      TourMemo memo;
+      for (std::size_t s = 0; s < samples.size(); ++s) {
+        Plan by_itself, with_memo;
+        alone.route(dist, samples[s], problem, 10 + s, by_itself);
+        shared.route(dist, samples[s], problem, 10 + s, with_memo, &memo);
+        EXPECT_EQ(with_memo.routes, by_itself.routes) << planner << " sample " << s;
+        EXPECT_EQ(with_memo.route_lengths, by_itself.route_lengths) << planner << " sample " << s;
+        EXPECT_EQ(with_memo.cost, by_itself.cost);
+      }
+      std::vector<int> robot0;
+      for (int i = 0; i < 40; ++i)
+        if (samples[0][i] == 0 && !(depot == DepotKind::shared && i == 4)) robot0.push_back(i);
+      const bool remembered = memo.find(tour_ends(problem, 40, 0), robot0) != nullptr;
+      EXPECT_EQ(remembered, std::string(planner) == "two-opt") << planner;
+    }
+}
+
 TEST(Router, DegenerateWhenARobotHasFewerThanMinPerRobot) {
   const Instance instance = uniform_instance(10, 2);
   const DistanceMatrix dist(instance.waypoints);

@@ -34,9 +34,10 @@ std::vector<std::string> solve_variant(const std::uint8_t* data, std::size_t siz
   // Salts keep the choices independent of each other.
   const auto pick = [&](std::size_t options, std::uint64_t salt) { return choose(data, size, options, salt); };
   std::vector<std::string> args{"--robots", std::to_string(1 + pick(4, 1))};
-  static const char* const allocators[] = {"kmeans", "random", "spectral", "mincut", "search", "exact-mtsp"};
-  const std::size_t a = pick(7, 2);
-  if (a < 6) {
+  static const char* const allocators[] = {"kmeans", "random", "spectral", "mincut", "search", "exact-mtsp",
+                                           "single-link"};
+  const std::size_t a = pick(8, 2);
+  if (a < 7) {
     args.insert(args.end(), {"--allocator", allocators[a]});
     if (a == 4) args.insert(args.end(), {"--search-budget", "20"});
   } else {
