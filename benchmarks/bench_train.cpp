@@ -5,9 +5,12 @@
 // Target: >= 100 steps/s for mlp and moe (the authors' PyTorch code: 0.45).
 // BM_AgentForwardBackward/<agent>/threads:<T>: forward + backward at M=32,
 // N=100, K=3, on the caller's thread alone (1) or a pool of 2.
-// BM_TrainStepAnyK: one update of the K-agnostic `fleet` agent as the shipped
-// min-max model trains (N=50, K=5, batch 32, shared depot, objective max,
-// instance baseline with S=8 samples, so 256 plans per step), on all cores.
+// BM_TrainStepAnyK/<start>: one update of the K-agnostic `fleet` agent as the
+// shipped min-max model trains (N=50, K=5, batch 32, shared depot, objective
+// max, instance baseline with S=8 samples, so 256 plans per step), on all
+// cores, from a fresh init (0) or from the shipped minmax-depot (1, what
+// fine-tuning it costs: its samples of an instance share most robots' subsets,
+// which the environment plans once; skipped when the model is not there).
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
 // BM_GreedySolveShipped/<model>: the same with a shipped model from models/ at
@@ -44,6 +47,11 @@ BENCHMARK(BM_TrainStep)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRea
 
 void BM_TrainStepAnyK(benchmark::State& state) {
   mrta::TrainDef def;
+  if (state.range(0) == 1) {
+    const auto shipped = mrta::default_models_dir() / "minmax-depot.agent";
+    if (!std::filesystem::exists(shipped)) return state.SkipWithError("models/minmax-depot.agent not found");
+    def.init_from = shipped.string();
+  }
   def.agent = "fleet";
   def.waypoints = 50;
   def.batch = 32;
@@ -60,7 +68,7 @@ void BM_TrainStepAnyK(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(trainer.train_step().loss);
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_TrainStepAnyK)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrainStepAnyK)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_AgentForwardBackward(benchmark::State& state, const std::string& name) {
   auto agent = mrta::make_agent(name, {2, 3}, {}, 1);

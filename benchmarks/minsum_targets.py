@@ -2,10 +2,10 @@
 """The issue-10 targets of a min-sum model, measured with `mrta solve`
 (docs/benchmarks.md, models/README.md).
 
-For each distribution (uniform; clustered: 3 Gaussian blobs, spread 0.05, as
-`mrta train --distribution clustered` draws them), K in --robots and seeds
-1..--instances, solves `mrta solve --random N [--clustered 3] --seed s
---robots K --objective sum --min-per-robot 0` with kmeans, single-link and
+For each distribution (uniform; clustered: 2 + s mod 7 Gaussian blobs of
+spread 0.05 for seed s, the 2..8 blobs `mrta train --distribution clustered`
+draws), K in --robots and seeds 1..--instances, solves `mrta solve --random N
+[--clustered C] --seed s --robots K --objective sum --min-per-robot 0` with kmeans, single-link and
 every --agent (greedy), and reports the mean cost and the gap to kmeans.
 Targets: at least 5 % below kmeans on uniform N=100, K=3..5, and not above it
 on clustered. Writes OUT/minsum_targets.json and OUT/minsum_targets.md and
@@ -27,7 +27,7 @@ def cost(mrta, n, robots, seed, clustered, method):
     command = [mrta, "solve", "--random", str(n), "--seed", str(seed), "--robots", str(robots), "--objective", "sum",
                "--min-per-robot", "0", "--json"]
     if clustered:
-        command += ["--clustered", "3"]
+        command += ["--clustered", str(2 + seed % 7)]
     command += ["--allocator", method] if method in ("kmeans", "single-link") else ["--agent", method]
     done = subprocess.run(command, check=True, capture_output=True, text=True)
     return json.loads(done.stdout)["cost"]
