@@ -10,7 +10,9 @@
 // max, instance baseline with S=8 samples, so 256 plans per step), on all
 // cores, from a fresh init (0) or from the shipped minmax-depot (1, what
 // fine-tuning it costs: its samples of an instance share most robots' subsets,
-// which the environment plans once; skipped when the model is not there).
+// which the environment plans once; skipped when the model is not there), or
+// (2) the min-sum setting with free depots and seeds=single-link, a fresh
+// agent whose samples stay near its seeds, as the shipped minsum trained.
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
 // BM_GreedySolveShipped/<model>: the same with a shipped model from models/ at
@@ -52,13 +54,15 @@ void BM_TrainStepAnyK(benchmark::State& state) {
     if (!std::filesystem::exists(shipped)) return state.SkipWithError("models/minmax-depot.agent not found");
     def.init_from = shipped.string();
   }
+  const bool seeded_sum = state.range(0) == 2;
   def.agent = "fleet";
   def.waypoints = 50;
   def.batch = 32;
   def.problem.robots = 5;
-  def.problem.objective = mrta::Objective::max;
+  def.problem.objective = seeded_sum ? mrta::Objective::sum : mrta::Objective::max;
   def.problem.min_per_robot = 0;
-  def.depot = mrta::TrainDepot::first;
+  def.depot = seeded_sum ? mrta::TrainDepot::none : mrta::TrainDepot::first;
+  if (seeded_sum) def.agent_options["seeds"] = "single-link";
   def.reward.lambda = 0;
   def.reward.baseline = mrta::Baseline::instance;
   def.samples_per_instance = 8;
@@ -68,7 +72,7 @@ void BM_TrainStepAnyK(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(trainer.train_step().loss);
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_TrainStepAnyK)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrainStepAnyK)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_AgentForwardBackward(benchmark::State& state, const std::string& name) {
   auto agent = mrta::make_agent(name, {2, 3}, {}, 1);
