@@ -5,8 +5,9 @@
 For each distribution (uniform; clustered: 2 + s mod 7 Gaussian blobs of
 spread 0.05 for seed s, the 2..8 blobs `mrta train --distribution clustered`
 draws), K in --robots and seeds 1..--instances, solves `mrta solve --random N
-[--clustered C] --seed s --robots K --objective sum --min-per-robot 0` with kmeans, single-link and
-every --agent (greedy), and reports the mean cost and the gap to kmeans.
+[--clustered C] --seed s --robots K --objective sum --min-per-robot 0` with kmeans, single-link, any
+--allocator (e.g. search, the reference) and every --agent (greedy), and
+reports the mean cost and the gap to kmeans.
 Targets: at least 5 % below kmeans on uniform N=100, K=3..5, and not above it
 on clustered. Writes OUT/minsum_targets.json and OUT/minsum_targets.md and
 prints the table; exits 1 if an agent misses a target.
@@ -23,12 +24,12 @@ import subprocess
 import sys
 
 
-def cost(mrta, n, robots, seed, clustered, method):
+def cost(mrta, n, robots, seed, clustered, method, allocators):
     command = [mrta, "solve", "--random", str(n), "--seed", str(seed), "--robots", str(robots), "--objective", "sum",
                "--min-per-robot", "0", "--json"]
     if clustered:
         command += ["--clustered", str(2 + seed % 7)]
-    command += ["--allocator", method] if method in ("kmeans", "single-link") else ["--agent", method]
+    command += ["--allocator", method] if method in allocators else ["--agent", method]
     done = subprocess.run(command, check=True, capture_output=True, text=True)
     return json.loads(done.stdout)["cost"]
 
@@ -37,17 +38,19 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--mrta", default="build/mrta")
     parser.add_argument("--agent", action="append", default=[], help="model to measure (repeatable)")
+    parser.add_argument("--allocator", action="append", default=[], help="another allocator to list (repeatable)")
     parser.add_argument("--waypoints", type=int, default=100)
     parser.add_argument("--robots", type=int, nargs="+", default=[3, 4, 5])
     parser.add_argument("--instances", type=int, default=50)
     parser.add_argument("--out", default="bench-results")
     args = parser.parse_args()
-    methods = ["kmeans", "single-link", *args.agent]
+    allocators = ["kmeans", "single-link", *args.allocator]
+    methods = [*allocators, *args.agent]
     rows = []
     for distribution in ("uniform", "clustered"):
         for robots in args.robots:
-            means = {m: statistics.mean(cost(args.mrta, args.waypoints, robots, s, distribution == "clustered", m)
-                                        for s in range(1, args.instances + 1)) for m in methods}
+            means = {m: statistics.mean(cost(args.mrta, args.waypoints, robots, s, distribution == "clustered", m,
+                                             allocators) for s in range(1, args.instances + 1)) for m in methods}
             for m in methods:
                 gap = 100.0 * (means[m] / means["kmeans"] - 1.0)
                 target = None
