@@ -205,28 +205,35 @@ const StepResult& TaskAllocationEnv::step(const Labels& allocation, const Batch*
 
   pool_->run(instances.count, [&](int i, int) { build_graph(instances.first + i); });
   const std::uint64_t step_seed = derive_seed(observation_.info.seed, steps_++);
-  // One task per instance, its samples in order: they share a memo of the
-  // tours planned, and each row's plan is what planning it alone would give.
-  pool_->run(instances.count, [&](int i, int worker) {
-    const int m = instances.first + i;
-    memos_[worker].clear();
-    for (int r = m * samples; r < (m + 1) * samples; ++r) {
-      const std::span<const int> labels(allocation.row(r).data(), n);
-      routers_[worker].route(distances_[m], labels, problem_, derive_seed(step_seed, r), result_.plans[r],
-                             &memos_[worker]);
+  auto plan_row = [&](int r, int worker, TourMemo* memo) {
+    const int m = r / samples;
+    const std::span<const int> labels(allocation.row(r).data(), n);
+    routers_[worker].route(distances_[m], labels, problem_, derive_seed(step_seed, r), result_.plans[r], memo);
 
-      Eigen::MatrixXd& s = assignment_scratch_[r];
-      s.setZero(static_cast<Eigen::Index>(allocatable_rows_.size()), k);
-      for (std::size_t a = 0; a < allocatable_rows_.size(); ++a) {
-        const int w = allocatable_rows_[a];
-        if (probabilities)
-          s.row(a) = probabilities->instance(m).row(w);
-        else
-          s(a, labels[w]) = 1.0;
-      }
-      result_.mincut[r] = mincut_loss(graphs_[m], s);
+    Eigen::MatrixXd& s = assignment_scratch_[r];
+    s.setZero(static_cast<Eigen::Index>(allocatable_rows_.size()), k);
+    for (std::size_t a = 0; a < allocatable_rows_.size(); ++a) {
+      const int w = allocatable_rows_[a];
+      if (probabilities)
+        s.row(a) = probabilities->instance(m).row(w);
+      else
+        s(a, labels[w]) = 1.0;
     }
-  });
+    result_.mincut[r] = mincut_loss(graphs_[m], s);
+  };
+  // With samples, one task per instance, its samples in order, sharing a memo
+  // of the tours planned; with fewer instances than workers (or one sample
+  // each) one task per row, so every worker has rows. Either way each row's
+  // plan is what planning it alone gives.
+  if (samples > 1 && instances.count >= pool_->workers()) {
+    pool_->run(instances.count, [&](int i, int worker) {
+      const int m = instances.first + i;
+      memos_[worker].clear();
+      for (int r = m * samples; r < (m + 1) * samples; ++r) plan_row(r, worker, &memos_[worker]);
+    });
+  } else {
+    pool_->run(planned_rows, [&](int row, int worker) { plan_row(first_row + row, worker, nullptr); });
+  }
   return result_;
 }
 

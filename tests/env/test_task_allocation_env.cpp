@@ -119,6 +119,46 @@ TEST(TaskAllocationEnv, ResultsIdenticalOnOneOrManyThreads) {
   }
 }
 
+// S samples per instance, some repeating a robot's subset: planned per
+// instance with a memo (6 instances on 1 or 2 threads) or per row (one
+// instance at a time on 2 threads, fewer instances than workers), every plan
+// is the row planned alone.
+TEST(TaskAllocationEnv, SamplesSharingSubsetsGetThePlansOfEachAlone) {
+  Labels labels = random_labels(6 * 4, 20, 3, 8);
+  for (int r = 0; r < 24; r += 4) {
+    labels.row(r + 1) = labels.row(r);
+    labels.row(r + 2) = labels.row(r);
+    labels(r + 2, 5) = (labels(r + 2, 5) + 1) % 3;  // one waypoint moves: one robot keeps its subset
+  }
+  std::vector<StepResult> results;
+  for (int threads : {1, 2}) {
+    TaskAllocationEnv env(small_def(threads));
+    env.reset(9);
+    results.push_back(env.step(labels));
+  }
+  TaskAllocationEnv by_instance(small_def(2));
+  by_instance.reset(9);
+  StepResult one_at_a_time;
+  one_at_a_time.plans.resize(24);
+  for (int m = 0; m < 6; ++m) {
+    const StepResult& part = by_instance.step(labels, nullptr, {m, 1});
+    for (int r = 4 * m; r < 4 * m + 4; ++r) one_at_a_time.plans[r] = part.plans[r];
+  }
+  results.push_back(one_at_a_time);
+  TaskAllocationEnv reference(small_def(1));
+  const Observation& obs = reference.reset(9);
+  Router alone(make_planner("two-opt"));
+  for (int r = 0; r < 24; ++r) {
+    Plan plan;
+    alone.route(DistanceMatrix(Points(obs.waypoints.instance(r / 4))), std::span<const int>(labels.row(r).data(), 20),
+                reference.problem(), 0, plan);
+    for (const StepResult& result : results) {
+      EXPECT_EQ(result.plans[r].routes, plan.routes) << "row " << r;
+      EXPECT_EQ(result.plans[r].cost, plan.cost) << "row " << r;
+    }
+  }
+}
+
 TEST(TaskAllocationEnv, StepReturnsEveryRewardPartPerInstance) {
   TaskAllocationEnv env(small_def());
   env.reset(2);
