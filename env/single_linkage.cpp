@@ -1,6 +1,7 @@
 #include "env/single_linkage.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -45,8 +46,13 @@ std::vector<TreeEdge> spanning_tree(const Eigen::MatrixXd& points) {
   return edges;
 }
 
+// Union-find root of i, halving the path on the way.
 Eigen::Index root(std::vector<Eigen::Index>& up, Eigen::Index i) {
-  while (up[static_cast<std::size_t>(i)] != i) i = up[static_cast<std::size_t>(i)] = up[static_cast<std::size_t>(up[static_cast<std::size_t>(i)])];
+  auto parent = [&](Eigen::Index j) -> Eigen::Index& { return up[static_cast<std::size_t>(j)]; };
+  while (parent(i) != i) {
+    parent(i) = parent(parent(i));
+    i = parent(i);
+  }
   return i;
 }
 
