@@ -14,17 +14,18 @@ if(NOT MRTA_FUZZ)
   add_library(mrta_fuzz_replay STATIC ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
 endif()
 
-# The TSPLIB seeds of instance_tsplib are the shared data's instances, read
-# from $MRTA_DATA/tsplib (default ../shared/data/tsplib, as the tests read
-# them), not copies committed here; without them the target starts from its
-# committed findings alone.
+# instance_tsplib has no committed corpus: TSPLIB files are never committed,
+# and its seeds are the shared data's instances, read from $MRTA_DATA/tsplib
+# (default ../shared/data/tsplib, as the tests read them). Without them its
+# corpus replay is skipped (the TSPLIB inputs that once crashed are unit
+# tests: tests/cli/test_input_limits.cpp) and its exploration starts empty.
 if(DEFINED ENV{MRTA_DATA})
   set(fuzz_tsplib_seeds $ENV{MRTA_DATA}/tsplib)
 else()
   set(fuzz_tsplib_seeds ${MRTA_DEFAULT_DATA}/tsplib)
 endif()
 if(NOT IS_DIRECTORY ${fuzz_tsplib_seeds})
-  message(STATUS "fuzz: no TSPLIB seeds in ${fuzz_tsplib_seeds} (set MRTA_DATA); instance_tsplib starts from its findings")
+  message(STATUS "fuzz: no TSPLIB seeds in ${fuzz_tsplib_seeds} (set MRTA_DATA); instance_tsplib replays nothing")
   set(fuzz_tsplib_seeds "")
 endif()
 
@@ -33,19 +34,22 @@ foreach(source IN LISTS fuzz_sources)
   get_filename_component(binary ${source} NAME_WE)
   string(REGEX REPLACE "^fuzz_" "" target ${binary})
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
-  if(NOT IS_DIRECTORY ${corpus})
-    message(FATAL_ERROR "fuzz target ${target} has no seed corpus: add ${corpus}/")
-  endif()
   set(seeds "")
   if(target STREQUAL "instance_tsplib")
+    set(corpus "")
     set(seeds ${fuzz_tsplib_seeds})
+  elseif(NOT IS_DIRECTORY ${corpus})
+    message(FATAL_ERROR "fuzz target ${target} has no seed corpus: add ${corpus}/")
   endif()
   add_executable(${binary} ${source})
   target_link_libraries(${binary} PRIVATE mrta_fuzz_harness)
+  set(replayed "${corpus}${seeds}")  # empty: nothing to replay
   if(MRTA_FUZZ)
     target_link_options(${binary} PRIVATE -fsanitize=fuzzer)
     # -runs=0: run every corpus input once, then stop.
-    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} -runs=0 ${corpus} ${seeds})
+    if(replayed)
+      add_test(NAME fuzz.${target}.corpus COMMAND ${binary} -runs=0 ${corpus} ${seeds})
+    endif()
     if(MRTA_FUZZ_SECONDS GREATER 0)
       add_test(NAME fuzz.${target}.explore
                COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${binary}> -DCORPUS=${corpus} -DSEEDS=${seeds}
@@ -56,7 +60,9 @@ foreach(source IN LISTS fuzz_sources)
     endif()
   else()
     target_link_libraries(${binary} PRIVATE mrta_fuzz_replay)
-    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} ${corpus} ${seeds})
+    if(replayed)
+      add_test(NAME fuzz.${target}.corpus COMMAND ${binary} ${corpus} ${seeds})
+    endif()
   endif()
   set_tests_properties(fuzz.${target}.corpus PROPERTIES TIMEOUT 300)
 endforeach()
