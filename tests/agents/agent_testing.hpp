@@ -7,12 +7,15 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "agents/agent.hpp"
 #include "agents/options.hpp"
 #include "env/batch.hpp"
 #include "env/features.hpp"
+#include "env/parallel.hpp"
 #include "env/rng.hpp"
 
 namespace mrta::test {
@@ -48,6 +51,28 @@ inline AgentInput random_input(const Agent& agent, int m, int n, int k, Pcg64& r
 }
 
 inline double weighted_sum(const RowMatrix& y, const RowMatrix& r) { return y.cwiseProduct(r).sum(); }
+
+// The logits and every parameter gradient of an agent from `make()` for
+// (in, dlogits r) are the same bits without a pool as on 1, 2 and 3 threads.
+inline void expect_same_bits_on_any_thread_count(const std::function<std::unique_ptr<Agent>()>& make,
+                                                 const AgentInput& in, const Batch& r) {
+  auto run = [&](WorkerPool* pool) {
+    auto agent = make();
+    agent->set_workers(pool);
+    std::vector<RowMatrix> out{agent->forward(in.obs, in.robots).data};
+    agent->backward(r);
+    for (const ParamRef& p : agent->parameters()) out.push_back(*p.grad);
+    return out;
+  };
+  const auto alone = run(nullptr);
+  for (int threads : {1, 2, 3}) {
+    WorkerPool pool(threads);
+    const auto pooled = run(&pool);
+    ASSERT_EQ(pooled.size(), alone.size());
+    for (std::size_t i = 0; i < alone.size(); ++i)
+      EXPECT_TRUE(pooled[i] == alone[i]) << threads << " threads, output " << i << " (0 = logits, then gradients)";
+  }
+}
 
 // Central differences (h = 1e-6) of `loss` in every entry of `x`, against the
 // claimed gradient `analytic`: |a − n| <= 1e-5·max(|a|, |n|) + atol per entry.

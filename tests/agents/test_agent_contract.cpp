@@ -57,22 +57,7 @@ TEST_P(AgentContract, SameBitsWithoutAPoolAndOnAnyNumberOfThreads) {
   const auto in = test::random_input(*make_agent(GetParam(), {2, 4}), 5, 90, 4, rng);
   Batch r(5, 90, 4);
   r.data = test::random_matrix(450, 4, rng);
-  auto run = [&](WorkerPool* pool) {
-    auto agent = make_agent(GetParam(), {2, 4}, {}, 11);
-    agent->set_workers(pool);
-    std::vector<RowMatrix> out{agent->forward(in.obs, in.robots).data};
-    agent->backward(r);
-    for (const ParamRef& p : agent->parameters()) out.push_back(*p.grad);
-    return out;
-  };
-  const auto alone = run(nullptr);
-  for (int threads : {1, 2, 3}) {
-    WorkerPool pool(threads);
-    const auto pooled = run(&pool);
-    ASSERT_EQ(pooled.size(), alone.size());
-    for (std::size_t i = 0; i < alone.size(); ++i)
-      EXPECT_TRUE(pooled[i] == alone[i]) << threads << " threads, output " << i << " (0 = logits, then gradients)";
-  }
+  test::expect_same_bits_on_any_thread_count([&] { return make_agent(GetParam(), {2, 4}, {}, 11); }, in, r);
 }
 
 TEST_P(AgentContract, ParametersHaveUniqueNamesAndGradientsOfTheirShape) {

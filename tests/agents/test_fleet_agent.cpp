@@ -110,23 +110,14 @@ TEST(FleetAgent, KMeansSeedsGiveTheSameBitsOnAnyNumberOfThreads) {
   const auto in = test::random_input(*make_agent("fleet", {}, options), 5, 90, 4, rng);
   Batch r(5, 90, 4);
   r.data = test::random_matrix(450, 4, rng);
-  auto run = [&](WorkerPool* pool) {
-    auto agent = make_agent("fleet", {}, options, 16);
-    for (const ParamRef& p : agent->parameters())
-      if (p.name == "seed_gate.weight") p.value->setConstant(0.05);  // the gate's path to the encoder carries gradient
-    agent->set_workers(pool);
-    std::vector<RowMatrix> out{agent->forward(in.obs, in.robots).data};
-    agent->backward(r);
-    for (const ParamRef& p : agent->parameters()) out.push_back(*p.grad);
-    return out;
-  };
-  const auto alone = run(nullptr);
-  for (int threads : {2, 3}) {
-    WorkerPool pool(threads);
-    const auto pooled = run(&pool);
-    for (std::size_t i = 0; i < alone.size(); ++i)
-      EXPECT_TRUE(pooled[i] == alone[i]) << threads << " threads, output " << i;
-  }
+  test::expect_same_bits_on_any_thread_count(
+      [&] {
+        auto agent = make_agent("fleet", {}, options, 16);
+        for (const ParamRef& p : agent->parameters())
+          if (p.name == "seed_gate.weight") p.value->setConstant(0.05);  // the gate's path to the encoder carries gradient
+        return agent;
+      },
+      in, r);
 }
 
 // A fresh seeded agent allocates greedily as its seeds' clustering does,
