@@ -22,6 +22,15 @@ void expect_routes_match_labels(const Plan& plan, const std::vector<int>& labels
   for (std::size_t i = 0; i < labels.size(); ++i)
     EXPECT_EQ(seen[i], problem.depot == DepotKind::shared && static_cast<int>(i) == problem.depot_index ? 0 : 1);
 }
+
+// `instance`'s waypoints followed by three docks, (0, 0), (1, 0), (0.5, 1).
+Points with_three_docks(const Instance& instance) {
+  Points nodes = instance.waypoints;
+  const Eigen::Index n = nodes.rows();
+  nodes.conservativeResize(n + 3, 2);
+  nodes.bottomRows(3) << 0.0, 0.0, 1.0, 0.0, 0.5, 1.0;
+  return nodes;
+}
 }  // namespace
 
 TEST(ObjectiveCost, SumAndMax) {
@@ -32,11 +41,7 @@ TEST(ObjectiveCost, SumAndMax) {
 }
 
 TEST(Router, RoutesFollowLabelsInEveryDepotMode) {
-  const Instance instance = uniform_instance(30, 7);
-  Points nodes = instance.waypoints;
-  nodes.conservativeResize(33, 2);
-  nodes.bottomRows(3) << 0.0, 0.0, 1.0, 0.0, 0.5, 1.0;
-  const DistanceMatrix dist(nodes);
+  const DistanceMatrix dist(with_three_docks(uniform_instance(30, 7)));
   std::vector<int> labels(30);
   for (int i = 0; i < 30; ++i) labels[i] = i % 3;
 
@@ -62,11 +67,7 @@ TEST(Router, RoutesFollowLabelsInEveryDepotMode) {
 // depot mode (a robot's dock is part of what the memo matches), and a planner
 // whose tours depend on their seed never uses it.
 TEST(Router, AMemoReusesToursWithoutChangingAPlan) {
-  const Instance instance = uniform_instance(40, 9);
-  Points nodes = instance.waypoints;
-  nodes.conservativeResize(43, 2);
-  nodes.bottomRows(3) << 0.0, 0.0, 1.0, 0.0, 0.5, 1.0;
-  const DistanceMatrix dist(nodes);
+  const DistanceMatrix dist(with_three_docks(uniform_instance(40, 9)));
   std::vector<std::vector<int>> samples(4, std::vector<int>(40));
   for (int i = 0; i < 40; ++i) samples[0][i] = i % 3;
   samples[1] = samples[0];
