@@ -64,7 +64,8 @@ class Agent {
   // obs: Batch(M, N, F) with any M, N >= 0 -> logits Batch(M, N, K), valid until
   // the next forward (M = 0 or N = 0: empty logits, and forward_impl and
   // backward_impl are not called). Keeps a copy of obs for backward. Buffers are reused: once
-  // warmed up for a shape, a call allocates nothing. obs.c != F: mrta::Error.
+  // warmed up for a shape, a call allocates nothing (but `fleet` with seeds, whose
+  // per-instance clustering allocates its scratch: agents/robot_seeds.hpp). obs.c != F: mrta::Error.
   // This form is for agents of a fixed K without robot tokens (K = dims.robots).
   const Batch& forward(const Batch& obs);
   // robots: Batch(M, K, G), one token per robot: K is this call's number of

@@ -14,7 +14,10 @@
 //   fit           log(s / v): s = mean_n |p_n − c_{labels n}|², v = mean_n |p_n − m|²
 //                 (both at least 1e-6): about −log K on uniform points, far lower where
 //                 the waypoints come in tight blobs the seeds found
-// The same points give the same bits on any thread.
+// The same points give the same bits on any thread. The clusterings allocate
+// their scratch (a few vectors of N and K entries) on every call: with seeds,
+// a warmed-up `fleet` forward is the one that still allocates (agents/agent.hpp);
+// a greedy solve at N=100, K=10 with the shipped minsum takes 0.68 ms.
 #pragma once
 
 #include <array>
