@@ -47,32 +47,53 @@ void BM_TrainStep(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainStep)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_TrainStepAnyK(benchmark::State& state) {
+// The min-max step from a shared depot that the shipped minmax-depot trains
+// with: N=50, K=5, batch 32, instance baseline with S=8 samples (256 plans).
+mrta::TrainDef minmax_depot_step(const std::string& agent) {
   mrta::TrainDef def;
+  def.agent = agent;
+  def.waypoints = 50;
+  def.batch = 32;
+  def.problem.robots = 5;
+  def.problem.objective = mrta::Objective::max;
+  def.problem.min_per_robot = 0;
+  def.depot = mrta::TrainDepot::first;
+  def.reward.lambda = 0;
+  def.reward.baseline = mrta::Baseline::instance;
+  def.samples_per_instance = 8;
+  def.validation_size = 2;  // not timed; keep construction short
+  return def;
+}
+
+void BM_TrainStepAnyK(benchmark::State& state) {
+  mrta::TrainDef def = minmax_depot_step("fleet");
   if (state.range(0) == 1) {
     const auto shipped = mrta::default_models_dir() / "minmax-depot.agent";
     if (!std::filesystem::exists(shipped)) return state.SkipWithError("models/minmax-depot.agent not found");
     def.init_from = shipped.string();
   }
-  const bool seeded_sum = state.range(0) == 2;
-  def.agent = "fleet";
-  def.waypoints = 50;
-  def.batch = 32;
-  def.problem.robots = 5;
-  def.problem.objective = seeded_sum ? mrta::Objective::sum : mrta::Objective::max;
-  def.problem.min_per_robot = 0;
-  def.depot = seeded_sum ? mrta::TrainDepot::none : mrta::TrainDepot::first;
-  if (seeded_sum) def.agent_options["seeds"] = "single-link";
-  def.reward.lambda = 0;
-  def.reward.baseline = mrta::Baseline::instance;
-  def.samples_per_instance = 8;
-  def.validation_size = 2;
+  if (state.range(0) == 2) {
+    def.problem.objective = mrta::Objective::sum;
+    def.depot = mrta::TrainDepot::none;
+    def.agent_options["seeds"] = "single-link";
+  }
   mrta::Trainer trainer(def);
   trainer.train_step();
   for (auto _ : state) benchmark::DoNotOptimize(trainer.train_step().loss);
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_TrainStepAnyK)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same step with the fixed-K agents: the workload of BM_TrainStepAnyK/0
+// with only the network changed, so the two say what the any-K agent costs.
+void BM_TrainStepMinmaxDepot(benchmark::State& state) {
+  mrta::Trainer trainer(minmax_depot_step(agents[static_cast<std::size_t>(state.range(0))]));
+  trainer.train_step();
+  for (auto _ : state) benchmark::DoNotOptimize(trainer.train_step().loss);
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(agents[static_cast<std::size_t>(state.range(0))]);
+}
+BENCHMARK(BM_TrainStepMinmaxDepot)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_AgentForwardBackward(benchmark::State& state, const std::string& name) {
   auto agent = mrta::make_agent(name, {2, 3}, {}, 1);

@@ -27,24 +27,36 @@ distributed::Share ChunkedPass::owned_instances(int instances) const {
   return {first, last - first};
 }
 
-const Batch& ChunkedPass::forward_chunk(Agent& agent, int c) {
+const Batch& ChunkedPass::forward_chunk(Agent& agent, int c, ChunkInputs& inputs) {
   const int first = c * chunk_, count = std::min(chunk_, features_.m - first);
-  slice_instances(features_, first, count, chunk_features_);
-  slice_instances(robots_, first, count, chunk_robots_);
+  slice_instances(features_, first, count, inputs.features);
+  slice_instances(robots_, first, count, inputs.robots);
   if (&agent == &agent_) live_chunk_ = c;
-  return agent.forward(chunk_features_, chunk_robots_);
+  return agent.forward(inputs.features, inputs.robots);
+}
+
+void ChunkedPass::for_each_chunk(distributed::Share mine, const std::function<void(int)>& fn) {
+  if (!chunks_in_parallel_) {
+    for (int c = mine.begin; c < mine.end(); ++c) fn(c);
+    return;
+  }
+  workers_->run(mine.count, [&](int i, int) { fn(mine.begin + i); });
 }
 
 bool ChunkedPass::use_replicas(int chunks) {
   // Parameters and gradients of each replica (their activations are what the one agent would hold anyway).
   if (static_cast<std::size_t>(chunks) * agent_.parameter_count() * 2 * sizeof(double) > replica_budget_) return false;
-  while (static_cast<int>(replicas_.size()) < chunks) {
-    replicas_.push_back(make_agent(agent_.name(), agent_.dims(), agent_.options()));
-    replicas_.back()->set_workers(workers_);
-  }
+  while (static_cast<int>(replicas_.size()) < chunks) replicas_.push_back(make_agent(agent_.name(), agent_.dims(), agent_.options()));
+  if (static_cast<int>(replica_inputs_.size()) < chunks) replica_inputs_.resize(static_cast<std::size_t>(chunks));
+  // Enough chunks for every thread: the chunks run side by side, each on one
+  // thread; else each chunk's layers spread over the threads. The same bits
+  // either way, as an agent's tasks are cut by shape alone.
+  chunks_in_parallel_ = workers_ != nullptr && workers_->workers() > 1 && chunks >= workers_->workers();
   const auto from = agent_.parameters();
   for (int i = 0; i < chunks; ++i) {
-    const auto to = replicas_[static_cast<std::size_t>(i)]->parameters();
+    Agent& replica = *replicas_[static_cast<std::size_t>(i)];
+    replica.set_workers(chunks_in_parallel_ ? nullptr : workers_);
+    const auto to = replica.parameters();
     for (std::size_t p = 0; p < from.size(); ++p) *to[p].value = *from[p].value;
   }
   return true;
@@ -59,11 +71,13 @@ const Batch& ChunkedPass::forward(const Batch& features, const Batch& robots, bo
     logits_ = Batch(features.m, features.n, robots.n);
   logits_.data.setZero();
   const distributed::Share mine = distributed::share_of(chunks(features.m), comm_.rank(), comm_.size());
+  chunks_in_parallel_ = false;
   replicated_ = for_backward && use_replicas(mine.count);
-  for (int c = mine.begin; c < mine.end(); ++c) {
-    const Batch& out = forward_chunk(replicated_ ? *replicas_[static_cast<std::size_t>(c - mine.begin)] : agent_, c);
+  for_each_chunk(mine, [&](int c) {
+    const std::size_t i = static_cast<std::size_t>(c - mine.begin);
+    const Batch& out = replicated_ ? forward_chunk(*replicas_[i], c, replica_inputs_[i]) : forward_chunk(agent_, c, inputs_);
     logits_.data.middleRows(static_cast<Eigen::Index>(c) * chunk_ * features.n, out.data.rows()) = out.data;
-  }
+  });
   return logits_;
 }
 
@@ -75,19 +89,26 @@ void ChunkedPass::backward(const Batch& dlogits) {
   const auto params = agent_.parameters();
   const auto size = static_cast<Eigen::Index>(agent_.parameter_count());
   gradients_.resize(static_cast<std::size_t>(mine.count * size));
-  // Without replicas, the live chunk first: the agent still holds its activations, so one forward is saved.
-  for (int c = mine.end() - 1; c >= mine.begin; --c) {
-    Agent& runner = replicated_ ? *replicas_[static_cast<std::size_t>(c - mine.begin)] : agent_;
-    if (!replicated_ && c != live_chunk_) forward_chunk(agent_, c);
+  auto backward_chunk = [&](int c) {
+    const std::size_t i = static_cast<std::size_t>(c - mine.begin);
+    Agent& runner = replicated_ ? *replicas_[i] : agent_;
+    ChunkInputs& inputs = replicated_ ? replica_inputs_[i] : inputs_;
+    if (!replicated_ && c != live_chunk_) forward_chunk(agent_, c, inputs);
     const int first = c * chunk_, count = std::min(chunk_, features_.m - first);
-    slice_instances(dlogits, first, count, chunk_dlogits_);
+    slice_instances(dlogits, first, count, inputs.dlogits);
     runner.zero_grad();
-    runner.backward(chunk_dlogits_);
-    Eigen::Index at = (c - mine.begin) * size;
+    runner.backward(inputs.dlogits);
+    Eigen::Index at = static_cast<Eigen::Index>(i) * size;
     for (const ParamRef& p : runner.parameters()) {
       std::copy_n(p.grad->data(), p.grad->size(), gradients_.data() + at);
       at += p.grad->size();
     }
+  };
+  if (replicated_) {
+    for_each_chunk(mine, backward_chunk);
+  } else {
+    // The live chunk first: the agent still holds its activations, so one forward is saved.
+    for (int c = mine.end() - 1; c >= mine.begin; --c) backward_chunk(c);
   }
   std::vector<double>& all = all_gradients_;
   comm_.allgather(gradients_, all);

@@ -18,6 +18,7 @@
 // about one forward more per step.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -53,8 +54,13 @@ class ChunkedPass {
   int chunk() const { return chunk_; }
 
  private:
-  const Batch& forward_chunk(Agent& agent, int c);  // agent's forward of chunk c of the last batch
-  bool use_replicas(int chunks);                    // makes them, with the agent's weights
+  struct ChunkInputs {  // a chunk's slices of the batch
+    Batch features, robots, dlogits;
+  };
+  const Batch& forward_chunk(Agent& agent, int c, ChunkInputs& inputs);  // agent's forward of chunk c of the last batch
+  bool use_replicas(int chunks);  // makes them, with the agent's weights, and chooses chunks_in_parallel_
+  // fn(c) for the rank's chunks: on the workers, a chunk per task, when chunks_in_parallel_; else in order.
+  void for_each_chunk(distributed::Share mine, const std::function<void(int)>& fn);
 
   Agent& agent_;
   int chunk_;
@@ -63,9 +69,11 @@ class ChunkedPass {
   std::size_t replica_budget_;
   std::vector<std::unique_ptr<Agent>> replicas_;  // replicas_[i] runs the rank's i-th chunk
   bool replicated_ = false;                       // the last forward ran on the replicas
+  bool chunks_in_parallel_ = false;               // ... each on one thread, side by side
   Batch features_, robots_;  // the last forward's inputs (the whole batch)
   Batch logits_;
-  Batch chunk_features_, chunk_robots_, chunk_dlogits_;
+  ChunkInputs inputs_;                      // the agent's own chunk (no replicas)
+  std::vector<ChunkInputs> replica_inputs_;  // replica i's chunk
   int live_chunk_ = -1;  // the chunk whose activations the agent holds
   std::vector<double> gradients_;      // this rank's chunks' gradients, chunk after chunk
   std::vector<double> all_gradients_;  // every chunk's, gathered (kept: megabytes each step)

@@ -4,6 +4,7 @@
 
 #include "agents/registry.hpp"
 #include "distributed/thread_team.hpp"
+#include "env/parallel.hpp"
 #include "env/rng.hpp"
 
 namespace mrta {
@@ -80,6 +81,30 @@ TEST(ChunkedPass, EveryRankEndsWithTheSameBitsAsOne) {
     for (const auto& o : outcomes) EXPECT_EQ(o, "");
     for (const auto& g : got)
       for (std::size_t i = 0; i < g.size(); ++i) EXPECT_EQ(g[i], expected[i]) << ranks << " ranks, parameter " << i;
+  }
+}
+
+// 3 chunks on 2 or 3 threads run side by side, a chunk per thread; on 4
+// threads each chunk's layers spread over them. Both give the bits of no pool.
+TEST(ChunkedPass, ChunksOnAnyNumberOfThreadsGiveTheBitsOfNone) {
+  for (const std::string name : {"mlp", "fleet"}) {
+    const AgentOptions options = name == "mlp" ? AgentOptions{{"hidden", "16"}} : AgentOptions{{"dim", "8"}, {"ff", "16"}};
+    auto run = [&](WorkerPool* pool) {
+      auto agent = make_agent(name, {2, 3}, options, 5);
+      ChunkedPass pass(*agent, 3, distributed::solo(), pool);
+      const AgentDims& dims = agent->dims();  // fleet reads its relative features: 8 per waypoint, 6 per robot
+      const Batch features = random_batch(7, 10, dims.features, 1), robots = random_batch(7, 3, dims.robot_features, 3);
+      const Batch logits = pass.forward(features, robots);
+      pass.backward(random_batch(7, 10, 3, 2));
+      return std::make_pair(logits.data, gradients(*agent));
+    };
+    const auto [expected_logits, expected] = run(nullptr);
+    for (int threads = 2; threads <= 4; ++threads) {
+      WorkerPool pool(threads);
+      const auto [logits, got] = run(&pool);
+      EXPECT_EQ(logits, expected_logits) << name << ", " << threads << " threads";
+      for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], expected[i]) << name << ", " << threads << " threads, parameter " << i;
+    }
   }
 }
 
