@@ -13,6 +13,8 @@
 // which the environment plans once; skipped when the model is not there), or
 // (2) the min-sum setting with free depots and seeds=single-link, a fresh
 // agent whose samples stay near its seeds, as the shipped minsum trained.
+// BM_TrainStepMinmaxDepot/<agent>: BM_TrainStepAnyK/0's step with mlp or moe
+// (their K fixed at 5): the same 256 plans, only the network differs.
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
 // BM_GreedySolveShipped/<model>: the same with a shipped model from models/ at
@@ -84,8 +86,6 @@ void BM_TrainStepAnyK(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainStepAnyK)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The same step with the fixed-K agents: the workload of BM_TrainStepAnyK/0
-// with only the network changed, so the two say what the any-K agent costs.
 void BM_TrainStepMinmaxDepot(benchmark::State& state) {
   mrta::Trainer trainer(minmax_depot_step(agents[static_cast<std::size_t>(state.range(0))]));
   trainer.train_step();

@@ -13,6 +13,10 @@
 // An agent holds the activations of its last forward only, so a training
 // forward runs each of the rank's chunks on a replica of the agent (the same
 // weights, copied in before each forward) that keeps them for its backward.
+// With at least as many chunks as worker threads, the chunks run side by
+// side, one per task, each replica on its own thread; with fewer, one after
+// another, each spreading its layers over the threads. An agent's tasks are
+// cut by shape alone (agents/row_tasks.hpp), so both give the same bits.
 // Where replicas would take more than a budget (512 MiB), one agent runs
 // every chunk and the backward runs each chunk's forward again: the same bits,
 // about one forward more per step.
