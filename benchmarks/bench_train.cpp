@@ -15,6 +15,9 @@
 // agent whose samples stay near its seeds, as the shipped minsum trained.
 // BM_TrainStepMinmaxDepot/<agent>: BM_TrainStepAnyK/0's step with mlp or moe
 // (their K fixed at 5): the same 256 plans, only the network differs.
+// BM_TrainPass/<agent>/threads:<T>: the trainer's forward + backward alone
+// (ChunkedPass, batch 32 in chunks of 8, N=50, K=5) on 1 or 2 threads: how
+// the passes use both cores.
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
 // BM_GreedySolveShipped/<model>: the same with a shipped model from models/ at
@@ -27,7 +30,9 @@
 
 #include "agents/registry.hpp"
 #include "env/generators.hpp"
+#include "distributed/communicator.hpp"
 #include "learners/agent_allocator.hpp"
+#include "learners/chunked_pass.hpp"
 #include "learners/trainer.hpp"
 #include "solvers/solve.hpp"
 
@@ -94,6 +99,36 @@ void BM_TrainStepMinmaxDepot(benchmark::State& state) {
   state.SetLabel(agents[static_cast<std::size_t>(state.range(0))]);
 }
 BENCHMARK(BM_TrainStepMinmaxDepot)->DenseRange(0, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The trainer's pass alone: forward and backward of a batch of 32 instances
+// (N=50, K=5) in its gradient chunks of 8, on 1 or 2 threads.
+void BM_TrainPass(benchmark::State& state, const std::string& name) {
+  auto agent = mrta::make_agent(name, {2, 5}, {}, 1);
+  const int threads = static_cast<int>(state.range(0));
+  mrta::WorkerPool pool(threads);
+  mrta::ChunkedPass pass(*agent, 8, mrta::distributed::solo(), threads > 1 ? &pool : nullptr);
+  const mrta::AgentDims& dims = agent->dims();
+  mrta::Pcg64 rng(1);
+  auto random_batch = [&](int m, int n, int c) {
+    mrta::Batch b(m, n, c);
+    for (Eigen::Index i = 0; i < b.data.size(); ++i) b.data.data()[i] = rng.uniform();
+    return b;
+  };
+  const mrta::Batch features = random_batch(32, 50, dims.features), robots = random_batch(32, 5, dims.robot_features);
+  mrta::Batch dlogits = random_batch(32, 50, 5);
+  dlogits.data.array() -= 0.5;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(pass.forward(features, robots).data(0, 0));
+    pass.backward(dlogits);
+  }
+  state.SetLabel(name);
+}
+const bool train_pass_registered = [] {
+  for (const std::string name : {"mlp", "moe", "fleet"})
+    benchmark::RegisterBenchmark(("BM_TrainPass/" + name).c_str(), BM_TrainPass, name)
+        ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 void BM_AgentForwardBackward(benchmark::State& state, const std::string& name) {
   auto agent = mrta::make_agent(name, {2, 3}, {}, 1);

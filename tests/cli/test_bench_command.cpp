@@ -42,6 +42,16 @@ std::map<std::tuple<int, int, std::string>, CsvRow> bench_rows(const std::string
   return rows;
 }
 
+// A tiny min-max model from a shared depot, trained here for `steps` steps
+// (validated and checkpointed at the last) into `out`.
+test::CliResult train_depot_model(const std::string& agent, const std::string& robots, int batch, int steps,
+                                  const std::filesystem::path& out) {
+  const std::string b = std::to_string(batch), t = std::to_string(steps);
+  return test::run_cli("train " + agent + " --waypoints 20 --robots " + robots + " --batch " + b +
+                       " --objective max --depot first --validation-size " + b + " --validate-every " + t +
+                       " --checkpoint-every " + t + " --steps " + t + " --quiet --out '" + out.string() + "'");
+}
+
 // `mrta ARGS` fails with exit code 2 and gives `reason` on stderr.
 void expect_bad_input(const std::string& args, const std::string& reason) {
   const auto r = test::run_cli(args);
@@ -104,10 +114,7 @@ TEST(BenchCommand, PaperQuickHasEveryAllocatorRefinedAndThePapersValues) {
 TEST(BenchCommand, DanQuickHasEveryCellMethodAgentAndPublishedRow) {
   const auto dir = test::scratch_dir("bench-dan");
   // An agent joins the cells its training fits: min-max from a shared depot, K = 5.
-  const auto trained = test::run_cli("train --agent mlp --agent-option hidden=16 --waypoints 20 --robots 5 --batch 8 "
-                                     "--objective max --depot first "
-                                     "--validation-size 8 --validate-every 5 --checkpoint-every 5 --steps 5 --quiet "
-                                     "--out '" + (dir / "k5").string() + "'");
+  const auto trained = train_depot_model("--agent mlp --agent-option hidden=16", "5", 8, 5, dir / "k5");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   const auto out = dir / "results";
   const auto r = test::run_cli("bench dan --quick --quiet --no-shipped --agent '" + (dir / "k5").string() +
@@ -159,10 +166,8 @@ TEST(BenchCommand, DanQuickHasEveryCellMethodAgentAndPublishedRow) {
 // model trained for K 2..3 can), its rows marked.
 TEST(BenchCommand, DanCellsAndForceChooseWhatRuns) {
   const auto dir = test::scratch_dir("bench-dan-cells");
-  const auto trained = test::run_cli("train --agent fleet --agent-option dim=8,heads=2,ff=8,layers=1,robot_layers=1 "
-                                     "--waypoints 20 --robots 2:3 --batch 4 --objective max --depot first "
-                                     "--validation-size 4 --validate-every 2 --checkpoint-every 2 --steps 2 --quiet "
-                                     "--out '" + (dir / "k23").string() + "'");
+  const auto trained =
+      train_depot_model("--agent fleet --agent-option dim=8,heads=2,ff=8,layers=1,robot_layers=1", "2:3", 4, 2, dir / "k23");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   const std::string agent = " --quick --quiet --no-shipped --agent '" + (dir / "k23").string() + "'";
   const auto plain = dir / "plain", forced = dir / "forced";
