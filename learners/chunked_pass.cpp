@@ -35,7 +35,8 @@ const Batch& ChunkedPass::forward_chunk(Agent& agent, int c, ChunkInputs& inputs
   return agent.forward(inputs.features, inputs.robots);
 }
 
-void ChunkedPass::for_each_chunk(distributed::Share mine, const std::function<void(int)>& fn) {
+template <class Fn>
+void ChunkedPass::for_each_chunk(distributed::Share mine, Fn&& fn) {
   if (!chunks_in_parallel_) {
     for (int c = mine.begin; c < mine.end(); ++c) fn(c);
     return;

@@ -22,7 +22,6 @@
 // about one forward more per step.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -64,7 +63,8 @@ class ChunkedPass {
   const Batch& forward_chunk(Agent& agent, int c, ChunkInputs& inputs);  // agent's forward of chunk c of the last batch
   bool use_replicas(int chunks);  // makes them, with the agent's weights, and chooses chunks_in_parallel_
   // fn(c) for the rank's chunks: on the workers, a chunk per task, when chunks_in_parallel_; else in order.
-  void for_each_chunk(distributed::Share mine, const std::function<void(int)>& fn);
+  template <class Fn>
+  void for_each_chunk(distributed::Share mine, Fn&& fn);
 
   Agent& agent_;
   int chunk_;
