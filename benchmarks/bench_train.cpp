@@ -29,8 +29,8 @@
 #include <filesystem>
 
 #include "agents/registry.hpp"
-#include "env/generators.hpp"
 #include "distributed/communicator.hpp"
+#include "env/generators.hpp"
 #include "learners/agent_allocator.hpp"
 #include "learners/chunked_pass.hpp"
 #include "learners/trainer.hpp"

@@ -47,7 +47,8 @@ void ChunkedPass::for_each_chunk(distributed::Share mine, Fn&& fn) {
 bool ChunkedPass::use_replicas(int chunks) {
   // Parameters and gradients of each replica (their activations are what the one agent would hold anyway).
   if (static_cast<std::size_t>(chunks) * agent_.parameter_count() * 2 * sizeof(double) > replica_budget_) return false;
-  while (static_cast<int>(replicas_.size()) < chunks) replicas_.push_back(make_agent(agent_.name(), agent_.dims(), agent_.options()));
+  while (static_cast<int>(replicas_.size()) < chunks)
+    replicas_.push_back(make_agent(agent_.name(), agent_.dims(), agent_.options()));
   if (static_cast<int>(replica_inputs_.size()) < chunks) replica_inputs_.resize(static_cast<std::size_t>(chunks));
   // Enough chunks for every thread: the chunks run side by side, each on one
   // thread; else each chunk's layers spread over the threads. The same bits
