@@ -67,7 +67,8 @@ void LocalSearch::set_cycle(std::span<const int> cycle, bool activate_all) {
 void LocalSearch::activate(int node) {
   if (queued_[node]) return;
   queued_[node] = 1;
-  queue_[(head_ + queued_count_++) % n_] = node;
+  const int tail = head_ + queued_count_++;
+  queue_[tail < n_ ? tail : tail - n_] = node;  // a ring of n slots: head_ and the count are each below n
 }
 
 double LocalSearch::length() const {
@@ -79,7 +80,7 @@ double LocalSearch::length() const {
 void LocalSearch::optimise() {
   while (queued_count_ > 0) {
     const int a = queue_[head_];
-    head_ = (head_ + 1) % n_;
+    head_ = head_ + 1 == n_ ? 0 : head_ + 1;
     --queued_count_;
     queued_[a] = 0;
     // A node that moved stays active: it may have a further move.
@@ -145,7 +146,12 @@ bool LocalSearch::improve_or_opt(int a) {
       const int p = prev(first), nx = next(last);
       const double removal = cost(p, first) + cost(last, nx) - cost(p, nx);
       if (removal <= best_gain) continue;
-      auto inside = [&](int node) { return (pos_[node] - pos_[first] + n_) % n_ < length; };
+      // Whether node lies in the segment: its offset from `first` along the cycle, without a division.
+      const int first_at = pos_[first];
+      auto inside = [&](int node) {
+        const int offset = pos_[node] - first_at;
+        return (offset < 0 ? offset + n_ : offset) < length;
+      };
       for (const int x : {first, last}) {
         if (x == last && length == 1) break;
         for (const int c : neighbours(x)) {

@@ -172,7 +172,7 @@ TEST(BenchCommand, DanCellsAndForceChooseWhatRuns) {
   const std::string agent = " --quick --quiet --no-shipped --agent '" + (dir / "k23").string() + "'";
   const auto plain = dir / "plain", forced = dir / "forced";
   ASSERT_EQ(test::run_cli("bench dan --cells 50x10 " + agent + " --out '" + plain.string() + "'").exit_code, 0);
-  const auto r = test::run_cli("bench dan --cells 50x10,200x20 --force" + agent + " --out '" + forced.string() + "'");
+  const auto r = test::run_cli("bench dan --cells 50x10,100x10 --force" + agent + " --out '" + forced.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto plain_rows = bench_rows(read(plain / "dan.csv")), forced_rows = bench_rows(read(forced / "dan.csv"));
   for (const auto& [key, row] : plain_rows) {
@@ -182,7 +182,7 @@ TEST(BenchCommand, DanCellsAndForceChooseWhatRuns) {
   }
   EXPECT_EQ(plain_rows.count({50, 10, "kmeans"}), 1u);
   EXPECT_EQ(forced_rows.count({50, 5, "kmeans"}), 0u);
-  for (auto [n, m] : std::vector<std::pair<int, int>>{{50, 10}, {200, 20}}) {
+  for (auto [n, m] : std::vector<std::pair<int, int>>{{50, 10}, {100, 10}}) {
     for (const char* method : {"k23 [outside training] (greedy)", "k23 [outside training] (best of 64)",
                                "k23 [outside training] (greedy)+refine"}) {
       const auto it = forced_rows.find({n, m, method});
@@ -190,7 +190,7 @@ TEST(BenchCommand, DanCellsAndForceChooseWhatRuns) {
       EXPECT_GT(std::stod(it->second.at("mean_cost")), 0.5);
     }
   }
-  EXPECT_NE(read(forced / "dan.md").find("--cells 50x10,200x20 --agent"), std::string::npos);
+  EXPECT_NE(read(forced / "dan.md").find("--cells 50x10,100x10 --agent"), std::string::npos);
   EXPECT_NE(read(forced / "dan.md").find("--force"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
