@@ -43,26 +43,23 @@ foreach(source IN LISTS fuzz_sources)
   endif()
   add_executable(${binary} ${source})
   target_link_libraries(${binary} PRIVATE mrta_fuzz_harness)
-  set(replayed "${corpus}${seeds}")  # empty: nothing to replay
   if(MRTA_FUZZ)
     target_link_options(${binary} PRIVATE -fsanitize=fuzzer)
-    # -runs=0: run every corpus input once, then stop.
-    if(replayed)
-      add_test(NAME fuzz.${target}.corpus COMMAND ${binary} -runs=0 ${corpus} ${seeds})
-    endif()
-    if(MRTA_FUZZ_SECONDS GREATER 0)
-      add_test(NAME fuzz.${target}.explore
-               COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${binary}> -DCORPUS=${corpus} -DSEEDS=${seeds}
-                       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/explore/${target} -DSECONDS=${MRTA_FUZZ_SECONDS}
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/explore.cmake)
-      math(EXPR explore_timeout "${MRTA_FUZZ_SECONDS} * 2 + 120")
-      set_tests_properties(fuzz.${target}.explore PROPERTIES TIMEOUT ${explore_timeout})
-    endif()
+    set(replay_flags -runs=0)  # run every corpus input once, then stop
   else()
     target_link_libraries(${binary} PRIVATE mrta_fuzz_replay)
-    if(replayed)
-      add_test(NAME fuzz.${target}.corpus COMMAND ${binary} ${corpus} ${seeds})
-    endif()
+    set(replay_flags "")
   endif()
-  set_tests_properties(fuzz.${target}.corpus PROPERTIES TIMEOUT 300)
+  if(NOT "${corpus}${seeds}" STREQUAL "")  # else nothing to replay
+    add_test(NAME fuzz.${target}.corpus COMMAND ${binary} ${replay_flags} ${corpus} ${seeds})
+    set_tests_properties(fuzz.${target}.corpus PROPERTIES TIMEOUT 300)
+  endif()
+  if(MRTA_FUZZ AND MRTA_FUZZ_SECONDS GREATER 0)
+    add_test(NAME fuzz.${target}.explore
+             COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${binary}> -DCORPUS=${corpus} -DSEEDS=${seeds}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/explore/${target} -DSECONDS=${MRTA_FUZZ_SECONDS}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/explore.cmake)
+    math(EXPR explore_timeout "${MRTA_FUZZ_SECONDS} * 2 + 120")
+    set_tests_properties(fuzz.${target}.explore PROPERTIES TIMEOUT ${explore_timeout})
+  endif()
 endforeach()
