@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Learned start against kmeans start under the same search, on all of DAN's
+test set, instance by instance (docs/benchmarks.md, issue 10's refine target).
+
+For each cell n x m of DAN's Table 1 and each instance i of its 500 (drawn as
+DAN's test.py draws them: numpy.random.seed(i), the depot np.random.rand(1, 1, 2),
+then np.random.rand(1, n - 1, 2), stored as float32), solves
+`mrta solve --instance FILE --seed i --robots m --objective max --depot 0 --refine BUDGET`
+once with `--allocator kmeans` and once with `--agent AGENT` (greedy), and
+reports per cell both means, the paired difference (mean and standard error of
+the per-instance % difference), how many instances each start ends better on,
+and how many plans reach the lower bound 2 · max_x d(depot, x) (no tour that
+visits the farthest waypoint is shorter, so such a plan is optimal).
+A cell the model was not trained for is run with --force and marked.
+With --control, kmeans + refine runs a second time: a time budget stops the
+search wherever the clock says, so the rerun's difference to the first run is
+the yardstick for how much of the agent's difference is the clock's.
+
+Writes OUT/dan_refine_pairs.json and OUT/dan_refine_pairs.md and prints the
+table; exits 1 if the agent's mean is above kmeans' in a cell.
+
+  benchmarks/dan_refine_pairs.py --mrta build/mrta --agent minmax-depot --out benchmarks/results
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+CELLS = [(50, 5), (50, 10), (100, 5), (100, 10), (200, 10), (200, 20)]
+
+
+def dan_instance(n, i):
+    """n x 2 float32 waypoints, the depot first, exactly as DAN's test set draws instance i."""
+    np.random.seed(i)
+    depot = np.random.rand(1, 1, 2)
+    targets = np.random.rand(1, n - 1, 2)
+    return np.concatenate([depot, targets], axis=1)[0].astype(np.float32)
+
+
+def solve(mrta, path, seed, robots, budget, method, force):
+    command = [mrta, "solve", "--instance", path, "--seed", str(seed), "--robots", str(robots), "--objective", "max",
+               "--depot", "0", "--refine", budget, "--json"]
+    command += ["--allocator", "kmeans"] if method is None else ["--agent", method] + (["--force"] if force else [])
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        return None, done.returncode, done.stderr.strip()
+    return json.loads(done.stdout)["cost"], 0, ""
+
+
+def needs_force(mrta, agent, folder, robots):
+    """Whether the model refuses K = robots without --force (exit 2: outside its training record)."""
+    path = os.path.join(folder, "probe.csv")
+    np.savetxt(path, dan_instance(50, 0).astype(np.float64), delimiter=",", fmt="%.17g")
+    cost, code, why = solve(mrta, path, 0, robots, "1", agent, False)
+    if cost is not None:
+        return False
+    if code != 2:
+        sys.exit(f"dan_refine_pairs: {agent} on K={robots} failed: {why}")
+    return True
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--mrta", default="build/mrta")
+    parser.add_argument("--agent", default="minmax-depot")
+    parser.add_argument("--refine", default="50ms", help="search budget of both rows")
+    parser.add_argument("--instances", type=int, default=500, help="the first N of the 500")
+    parser.add_argument("--cells", default=",".join(f"{n}x{m}" for n, m in CELLS))
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="solves at once (one core each)")
+    parser.add_argument("--control", action="store_true", help="also rerun kmeans + refine (the noise yardstick)")
+    parser.add_argument("--out", default="bench-results")
+    args = parser.parse_args()
+    cells = [tuple(int(v) for v in c.split("x")) for c in args.cells.split(",")]
+    if not 1 <= args.instances <= 500:
+        sys.exit("dan_refine_pairs: --instances must be 1..500")
+    rows = []
+    began = time.monotonic()
+    with tempfile.TemporaryDirectory() as folder, ThreadPoolExecutor(args.jobs) as pool:
+        for done_cells, (n, m) in enumerate(cells):
+            force = needs_force(args.mrta, args.agent, folder, m)
+            paths, bounds = [], []
+            for i in range(args.instances):
+                points = dan_instance(n, i)
+                path = os.path.join(folder, f"{n}-{i}.csv")
+                np.savetxt(path, points.astype(np.float64), delimiter=",", fmt="%.17g")  # the float32 exactly
+                paths.append(path)
+                bounds.append(2.0 * float(np.max(np.linalg.norm(points[1:].astype(np.float64) - points[0], axis=1))))
+            methods = (None, args.agent, None) if args.control else (None, args.agent)
+            jobs = [(p, i, method) for i, p in enumerate(paths) for method in methods]
+            results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, args.refine, j[2], force), jobs))
+            for (path, i, method), (cost, code, why) in zip(jobs, results):
+                if cost is None:
+                    sys.exit(f"dan_refine_pairs: {method or 'kmeans'} on {path} failed (exit {code}): {why}")
+            step = len(methods)
+            kmeans = np.array([r[0] for r in results[0::step]])
+            agent = np.array([r[0] for r in results[1::step]])
+            bound = np.array(bounds)
+            diff = 100.0 * (agent - kmeans) / kmeans
+            at_bound = lambda c: int(np.sum(c <= bound * (1.0 + 1e-9)))
+            rows.append({"waypoints": n, "robots": m, "outside_training": force, "instances": args.instances,
+                         "kmeans_refine": float(kmeans.mean()), "agent_refine": float(agent.mean()),
+                         "diff_pct": float(diff.mean()), "diff_se_pct": float(diff.std(ddof=1) / math.sqrt(len(diff))),
+                         "agent_better": int(np.sum(agent < kmeans)), "agent_worse": int(np.sum(agent > kmeans)),
+                         "kmeans_at_bound": at_bound(kmeans), "agent_at_bound": at_bound(agent),
+                         "target_met": bool(agent.mean() <= kmeans.mean())})
+            if args.control:
+                rerun = np.array([r[0] for r in results[2::step]])
+                noise = 100.0 * (rerun - kmeans) / kmeans
+                rows[-1].update({"rerun_diff_pct": float(noise.mean()),
+                                 "rerun_diff_se_pct": float(noise.std(ddof=1) / math.sqrt(len(noise))),
+                                 "rerun_better": int(np.sum(rerun < kmeans)), "rerun_worse": int(np.sum(rerun > kmeans))})
+            if sys.stderr.isatty():
+                elapsed = time.monotonic() - began
+                eta = elapsed / (done_cells + 1) * (len(cells) - done_cells - 1)
+                print(f"\r{done_cells + 1}/{len(cells)} cells, {elapsed:.0f} s, ETA {eta:.0f} s", end="", file=sys.stderr)
+    if sys.stderr.isatty():
+        print(file=sys.stderr)
+    os.makedirs(args.out, exist_ok=True)
+    record = {"command": " ".join(sys.argv),
+              "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+              "machine": platform.processor() or platform.machine(), "refine": args.refine, "agent": args.agent,
+              "rows": rows}
+    with open(os.path.join(args.out, "dan_refine_pairs.json"), "w") as f:
+        json.dump(record, f, indent=2)
+    lines = [f"# Learned start against kmeans start, both + refine {args.refine}, DAN's test set", "",
+             f"- command: `{record['command']}`", f"- date: {record['date']}", "",
+             f"Each instance solved once from each start, seeded with its index. Difference: mean ± standard error of "
+             f"the per-instance (agent − kmeans) / kmeans. At bound: plans of length 2 · max d(depot, x), optimal. "
+             f"{'Rerun: kmeans + refine run again, its difference and better / worse against the first run. ' if args.control else ''}"
+             f"Target: the agent's mean at or below kmeans'.", "",
+             "| n | m | instances | kmeans+refine | agent+refine | difference | agent better / worse | at bound kmeans / agent |"
+             + (" rerun difference | rerun better / worse |" if args.control else "") + " target |",
+             "|---|---|---|---|---|---|---|---|" + ("---|---|" if args.control else "") + "---|"]
+    for r in rows:
+        mark = "met" if r["target_met"] else "**missed**"
+        outside = " [outside training]" if r["outside_training"] else ""
+        lines.append(f"| {r['waypoints']} | {r['robots']}{outside} | {r['instances']} | {r['kmeans_refine']:.4f} | "
+                     f"{r['agent_refine']:.4f} | {r['diff_pct']:+.3f} ± {r['diff_se_pct']:.3f} % | "
+                     f"{r['agent_better']} / {r['agent_worse']} | {r['kmeans_at_bound']} / {r['agent_at_bound']} | "
+                     + (f"{r['rerun_diff_pct']:+.3f} ± {r['rerun_diff_se_pct']:.3f} % | {r['rerun_better']} / {r['rerun_worse']} | "
+                        if args.control else "") + f"{mark} |")
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(args.out, "dan_refine_pairs.md"), "w") as f:
+        f.write(text)
+    print(text)
+    return 0 if all(r["target_met"] for r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
