@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
+#include <string>
 
 #include "allocator_testing.hpp"
 #include "env/error.hpp"
 #include "env/generators.hpp"
 #include "solvers/allocator.hpp"
 #include "solvers/kmeans_allocator.hpp"
+#include "solvers/search_allocator.hpp"
 
 namespace mrta {
 
@@ -45,6 +48,14 @@ TEST(Allocators, SharedDepotIsNotAllocated) {
   }
 }
 
+// The registered allocator, except that `search` gets 50 rounds instead of its
+// 1000: the depot and min_per_robot hold after every move and kick, so fewer
+// rounds test the same, and six 1000-round searches took 42 s under ASan.
+std::unique_ptr<Allocator> allocator_for_test(const std::string& name) {
+  if (name == "search") return std::make_unique<SearchAllocator>(SearchBudget{50, 0.0});
+  return make_allocator(name);
+}
+
 // The same at a size where the allocators' own machinery (graphs, eigenvectors,
 // L-BFGS, search moves) has room to go wrong; exact-mtsp stops at 16.
 TEST(Allocators, SixtyWaypointsWithASharedDepotAndMinPerRobot) {
@@ -57,7 +68,7 @@ TEST(Allocators, SixtyWaypointsWithASharedDepotAndMinPerRobot) {
       problem.min_per_robot = 12;
       problem.depot = DepotKind::shared;
       problem.depot_index = 13;
-      const auto labels = make_allocator(name)->allocate(p, problem, seed);
+      const auto labels = allocator_for_test(name)->allocate(p, problem, seed);
       ASSERT_EQ(labels.size(), 60u) << name;
       EXPECT_EQ(labels[13], -1) << name;
       for (int i = 0; i < 60; ++i)
@@ -67,7 +78,7 @@ TEST(Allocators, SixtyWaypointsWithASharedDepotAndMinPerRobot) {
         }
       const auto counts = counts_of(labels, 4);
       EXPECT_GE(*std::min_element(counts.begin(), counts.end()), 12) << name;
-      EXPECT_EQ(labels, make_allocator(name)->allocate(p, problem, seed)) << name << " is not seeded";
+      EXPECT_EQ(labels, allocator_for_test(name)->allocate(p, problem, seed)) << name << " is not seeded";
     }
   }
 }
