@@ -17,7 +17,8 @@ search wherever the clock says, so the rerun's difference to the first run is
 the yardstick for how much of the agent's difference is the clock's.
 
 Writes OUT/dan_refine_pairs.json and OUT/dan_refine_pairs.md and prints the
-table; exits 1 if the agent's mean is above kmeans' in a cell.
+table; exits 1 if the agent's mean is above kmeans' in a cell, 2 on bad input
+or a failed solve.
 
   benchmarks/dan_refine_pairs.py --mrta build/mrta --agent minmax-depot --out benchmarks/results
 """
@@ -36,6 +37,12 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 CELLS = [(50, 5), (50, 10), (100, 5), (100, 10), (200, 10), (200, 20)]
+
+
+def fail(message):
+    """Bad input or a failed solve: the message on stderr and exit 2 (1 is a missed target)."""
+    print(f"dan_refine_pairs: {message}", file=sys.stderr)
+    sys.exit(2)
 
 
 def dan_instance(n, i):
@@ -64,7 +71,7 @@ def needs_force(mrta, agent, folder, robots):
     if cost is not None:
         return False
     if code != 2:
-        sys.exit(f"dan_refine_pairs: {agent} on K={robots} failed: {why}")
+        fail(f"{agent} on K={robots} failed: {why}")
     return True
 
 
@@ -79,9 +86,17 @@ def main():
     parser.add_argument("--control", action="store_true", help="also rerun kmeans + refine (the noise yardstick)")
     parser.add_argument("--out", default="bench-results")
     args = parser.parse_args()
-    cells = [tuple(int(v) for v in c.split("x")) for c in args.cells.split(",")]
+    known = ", ".join(f"{n}x{m}" for n, m in CELLS)
+    try:
+        cells = [tuple(int(v) for v in c.split("x")) for c in args.cells.split(",")]
+    except ValueError:
+        fail(f"--cells {args.cells}: expected n x m cells such as 50x5,200x20")
+    if any(cell not in CELLS for cell in cells):
+        fail(f"--cells {args.cells}: not all cells of DAN's Table 1 ({known})")
     if not 1 <= args.instances <= 500:
-        sys.exit("dan_refine_pairs: --instances must be 1..500")
+        fail("--instances must be 1..500")
+    if not os.access(args.mrta, os.X_OK):
+        fail(f"--mrta {args.mrta}: no such program (build it first)")
     rows = []
     began = time.monotonic()
     with tempfile.TemporaryDirectory() as folder, ThreadPoolExecutor(args.jobs) as pool:
@@ -99,7 +114,7 @@ def main():
             results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, args.refine, j[2], force), jobs))
             for (path, i, method), (cost, code, why) in zip(jobs, results):
                 if cost is None:
-                    sys.exit(f"dan_refine_pairs: {method or 'kmeans'} on {path} failed (exit {code}): {why}")
+                    fail(f"{method or 'kmeans'} on {path} failed (exit {code}): {why}")
             step = len(methods)
             kmeans = np.array([r[0] for r in results[0::step]])
             agent = np.array([r[0] for r in results[1::step]])
