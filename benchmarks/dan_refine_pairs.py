@@ -63,6 +63,11 @@ def solve(mrta, path, seed, robots, budget, method, force):
     return json.loads(done.stdout)["cost"], 0, ""
 
 
+def standard_error(values):
+    """Of the mean; 0 for a single value (nothing to spread)."""
+    return float(values.std(ddof=1) / math.sqrt(len(values))) if len(values) > 1 else 0.0
+
+
 def needs_force(mrta, agent, folder, robots):
     """Whether the model refuses K = robots without --force (exit 2: outside its training record)."""
     path = os.path.join(folder, "probe.csv")
@@ -123,7 +128,7 @@ def main():
             at_bound = lambda c: int(np.sum(c <= bound * (1.0 + 1e-9)))
             rows.append({"waypoints": n, "robots": m, "outside_training": force, "instances": args.instances,
                          "kmeans_refine": float(kmeans.mean()), "agent_refine": float(agent.mean()),
-                         "diff_pct": float(diff.mean()), "diff_se_pct": float(diff.std(ddof=1) / math.sqrt(len(diff))),
+                         "diff_pct": float(diff.mean()), "diff_se_pct": standard_error(diff),
                          "agent_better": int(np.sum(agent < kmeans)), "agent_worse": int(np.sum(agent > kmeans)),
                          "kmeans_at_bound": at_bound(kmeans), "agent_at_bound": at_bound(agent),
                          "target_met": bool(agent.mean() <= kmeans.mean())})
@@ -131,7 +136,7 @@ def main():
                 rerun = np.array([r[0] for r in results[2::step]])
                 noise = 100.0 * (rerun - kmeans) / kmeans
                 rows[-1].update({"rerun_diff_pct": float(noise.mean()),
-                                 "rerun_diff_se_pct": float(noise.std(ddof=1) / math.sqrt(len(noise))),
+                                 "rerun_diff_se_pct": standard_error(noise),
                                  "rerun_better": int(np.sum(rerun < kmeans)), "rerun_worse": int(np.sum(rerun > kmeans))})
             if sys.stderr.isatty():
                 elapsed = time.monotonic() - began
