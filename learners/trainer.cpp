@@ -105,6 +105,15 @@ std::unique_ptr<Agent> build_agent(const TrainDef& def) {
   return make_agent(def.agent, {2, def.problem.robots}, def.agent_options, derive_seed(def.seed, 0));
 }
 
+// --init-from: the options the user left out follow the source model's, and
+// are written into the run's config like given ones, so resume rebuilds the same agent.
+TrainDef with_warm_start_options(TrainDef def) {
+  if (!def.init_from.empty())
+    def.agent_options =
+        warm_start_options(def.agent, def.agent_options, *resolve_agent(def.init_from, default_models_dir()));
+  return def;
+}
+
 TrainedFor record_of(const TrainDef& def) {
   TrainedFor r;
   const ProblemDef problem = training_problem(def);
@@ -412,7 +421,7 @@ fs::path latest_agent_checkpoint(const fs::path& dir) { return read_latest(dir).
 // ---------------------------------------------------------------- training
 
 Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, distributed::Communicator* job)
-    : def_((check(def), std::move(def))),
+    : def_((check(def), with_warm_start_options(std::move(def)))),
       job_(job ? *job : own_job_),
       agent_workers_(def_.threads),
       agent_(build_agent(def_)),

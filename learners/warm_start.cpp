@@ -45,4 +45,11 @@ WarmStartCounts warm_start(Agent& agent, Agent& source, const std::string& sourc
   return counts;
 }
 
+AgentOptions warm_start_options(const std::string& agent, const AgentOptions& given, const Agent& source) {
+  if (source.name() != agent) return given;
+  AgentOptions options = source.options();
+  for (const auto& [key, value] : given) options[key] = value;
+  return options;
+}
+
 }  // namespace mrta

@@ -26,4 +26,12 @@ struct WarmStartCounts {
 
 WarmStartCounts warm_start(Agent& agent, Agent& source, const std::string& source_name);
 
+// The agent options a run warm-started from `source` builds its agent with:
+// the source's own (every option, defaults filled in) where `source` is the
+// same agent, with `given` on top. So `--init-from MODEL` builds MODEL's
+// architecture without the user repeating its options, and an option the
+// user does give (a new input, say) wins. Another agent: `given` unchanged
+// (warm_start then names the misfit).
+AgentOptions warm_start_options(const std::string& agent, const AgentOptions& given, const Agent& source);
+
 }  // namespace mrta

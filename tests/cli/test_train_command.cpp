@@ -204,6 +204,26 @@ TEST(TrainCommand, InitFromStartsFromAnotherRunsWeights) {
   std::filesystem::remove_all(dir);
 }
 
+// --init-from MODEL without --agent-option builds MODEL's architecture (here
+// not the defaults), records it in config.json, and resumes with it.
+TEST(TrainCommand, InitFromBuildsTheSourcesArchitectureWithoutItsOptions) {
+  const auto dir = test::scratch_dir("train-init-from-options");
+  const std::string run = "train --agent fleet --waypoints 12 --robots 2:3 --batch 4 --validation-size 4 "
+                          "--validate-every 2 --checkpoint-every 2 --steps 2 --quiet ";
+  ASSERT_EQ(run_cli(run + "--agent-option dim=8,heads=2,ff=8,layers=1,robot_layers=1 --out '" +
+                    (dir / "source").string() + "'")
+                .exit_code,
+            0);
+  const auto warm = run_cli(run + "--init-from '" + (dir / "source").string() + "' --out '" + (dir / "warm").string() + "'");
+  ASSERT_EQ(warm.exit_code, 0) << warm.err;
+  const auto options = nlohmann::json::parse(std::ifstream(dir / "warm" / "config.json")).at("agent_options");
+  EXPECT_EQ(options.at("dim"), "8");
+  EXPECT_EQ(options.at("layers"), "1");
+  const auto resumed = run_cli("train --resume --steps 4 --quiet --out '" + (dir / "warm").string() + "'");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TrainCommand, ARunFoldersConfigTomlRepeatsTheRun) {
   const auto dir = test::scratch_dir("train-config");
   ASSERT_EQ(run_cli("train --agent fleet --agent-option dim=8 --agent-option heads=2 --agent-option ff=8 --waypoints 10:12 "

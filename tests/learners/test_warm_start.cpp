@@ -76,5 +76,18 @@ TEST(WarmStart, MisfitsAreErrorsNamingTheParameterAndChangeNothing) {
   EXPECT_TRUE(weights(*plain) == before);
 }
 
+// The options of a warm-started run: the source's, then what the user gave.
+TEST(WarmStart, OptionsFollowTheSourceWhereTheUserGivesNone) {
+  const auto source = fleet({{"dim", "6"}}, 1);
+  EXPECT_EQ(warm_start_options("fleet", {}, *source), source->options());
+  const AgentOptions given = {{"seeds", "kmeans"}, {"heads", "3"}};
+  AgentOptions expected = source->options();
+  expected["seeds"] = "kmeans";
+  expected["heads"] = "3";
+  EXPECT_EQ(warm_start_options("fleet", given, *source), expected);
+  // Another agent's weights: nothing taken from them (warm_start names the misfit).
+  EXPECT_EQ(warm_start_options("attention", given, *source), given);
+}
+
 }  // namespace
 }  // namespace mrta
