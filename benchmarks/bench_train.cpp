@@ -8,16 +8,17 @@
 // BM_TrainStepAnyK/<start>: one update of the K-agnostic `fleet` agent as the
 // shipped min-max model trains (N=50, K=5, batch 32, shared depot, objective
 // max, instance baseline with S=8 samples, so 256 plans per step), on all
-// cores, from a fresh init (0) or from the shipped minmax-depot (1, what
+// cores, from a fresh init (0), from the shipped minmax-depot (1, what
 // fine-tuning it costs: its samples of an instance share most robots' subsets,
-// which the environment plans once; skipped when the model is not there), or
+// which the environment plans once; skipped when the model is not there),
 // (2) the min-sum setting with free depots and seeds=single-link, a fresh
-// agent whose samples stay near its seeds, as the shipped minsum trained.
+// agent whose samples stay near its seeds, as the shipped minsum trained, or
+// (3) /0's step with `fleet` at about moe's arithmetic (fleet_narrow below).
 // BM_TrainStepMinmaxDepot/<agent>: BM_TrainStepAnyK/0's step with mlp or moe
 // (their K fixed at 5): the same 256 plans, only the network differs.
 // BM_TrainPass/<agent>/threads:<T>: the trainer's forward + backward alone
 // (ChunkedPass, batch 32 in chunks of 8, N=50, K=5) on 1 or 2 threads: how
-// the passes use both cores.
+// the passes use both cores; `fleet-narrow` is `fleet` with fleet_narrow.
 // BM_GreedySolve/<agent>: greedy allocation + planning of one 100-waypoint
 // instance with an (untrained) agent of the default size. Target for moe: < 2 ms.
 // BM_GreedySolveShipped/<model>: the same with a shipped model from models/ at
@@ -27,6 +28,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 
 #include "agents/registry.hpp"
 #include "distributed/communicator.hpp"
@@ -39,6 +41,11 @@
 namespace {
 
 const std::vector<std::string> agents = {"mlp", "moe"};
+
+// `fleet` at half its default width (the shipped models' d = 64), with two
+// heads of 16: about moe's arithmetic per pass (docs/benchmarks.md counts it),
+// to tell the cost of the any-K structure from the cost of the width.
+const mrta::AgentOptions fleet_narrow = {{"dim", "32"}, {"heads", "2"}, {"ff", "64"}};
 
 void BM_TrainStep(benchmark::State& state) {
   mrta::TrainDef def;
@@ -84,12 +91,13 @@ void BM_TrainStepAnyK(benchmark::State& state) {
     def.depot = mrta::TrainDepot::none;
     def.agent_options["seeds"] = "single-link";
   }
+  if (state.range(0) == 3) def.agent_options = fleet_narrow;
   mrta::Trainer trainer(def);
   trainer.train_step();
   for (auto _ : state) benchmark::DoNotOptimize(trainer.train_step().loss);
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_TrainStepAnyK)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrainStepAnyK)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_TrainStepMinmaxDepot(benchmark::State& state) {
   mrta::Trainer trainer(minmax_depot_step(agents[static_cast<std::size_t>(state.range(0))]));
@@ -102,8 +110,8 @@ BENCHMARK(BM_TrainStepMinmaxDepot)->DenseRange(0, 1)->Unit(benchmark::kMilliseco
 
 // The trainer's pass alone: forward and backward of a batch of 32 instances
 // (N=50, K=5) in its gradient chunks of 8, on 1 or 2 threads.
-void BM_TrainPass(benchmark::State& state, const std::string& name) {
-  auto agent = mrta::make_agent(name, {2, 5}, {}, 1);
+void BM_TrainPass(benchmark::State& state, const std::string& name, const mrta::AgentOptions& options) {
+  auto agent = mrta::make_agent(name, {2, 5}, options, 1);
   const int threads = static_cast<int>(state.range(0));
   mrta::WorkerPool pool(threads);
   mrta::ChunkedPass pass(*agent, 8, mrta::distributed::solo(), threads > 1 ? &pool : nullptr);
@@ -124,8 +132,11 @@ void BM_TrainPass(benchmark::State& state, const std::string& name) {
   state.SetLabel(name);
 }
 const bool train_pass_registered = [] {
-  for (const std::string name : {"mlp", "moe", "fleet"})
-    benchmark::RegisterBenchmark(("BM_TrainPass/" + name).c_str(), BM_TrainPass, name)
+  const std::pair<std::string, mrta::AgentOptions> rows[] = {
+      {"mlp", {}}, {"moe", {}}, {"fleet", {}}, {"fleet-narrow", fleet_narrow}};
+  for (const auto& [label, options] : rows)
+    benchmark::RegisterBenchmark(("BM_TrainPass/" + label).c_str(), BM_TrainPass,
+                                 label == "fleet-narrow" ? std::string("fleet") : label, options)
         ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
   return true;
 }();
