@@ -28,7 +28,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <utility>
 
 #include "agents/registry.hpp"
 #include "distributed/communicator.hpp"
@@ -132,11 +131,13 @@ void BM_TrainPass(benchmark::State& state, const std::string& name, const mrta::
   state.SetLabel(name);
 }
 const bool train_pass_registered = [] {
-  const std::pair<std::string, mrta::AgentOptions> rows[] = {
-      {"mlp", {}}, {"moe", {}}, {"fleet", {}}, {"fleet-narrow", fleet_narrow}};
-  for (const auto& [label, options] : rows)
-    benchmark::RegisterBenchmark(("BM_TrainPass/" + label).c_str(), BM_TrainPass,
-                                 label == "fleet-narrow" ? std::string("fleet") : label, options)
+  struct Row {
+    std::string label, agent;
+    mrta::AgentOptions options;
+  };
+  const Row rows[] = {{"mlp", "mlp", {}}, {"moe", "moe", {}}, {"fleet", "fleet", {}}, {"fleet-narrow", "fleet", fleet_narrow}};
+  for (const Row& row : rows)
+    benchmark::RegisterBenchmark(("BM_TrainPass/" + row.label).c_str(), BM_TrainPass, row.agent, row.options)
         ->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
   return true;
 }();
