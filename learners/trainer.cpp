@@ -105,12 +105,15 @@ std::unique_ptr<Agent> build_agent(const TrainDef& def) {
   return make_agent(def.agent, {2, def.problem.robots}, def.agent_options, derive_seed(def.seed, 0));
 }
 
+// --init-from's model (null without one).
+std::unique_ptr<Agent> warm_source_of(const TrainDef& def) {
+  return def.init_from.empty() ? nullptr : resolve_agent(def.init_from, default_models_dir());
+}
+
 // --init-from: the options the user left out follow the source model's, and
 // are written into the run's config like given ones, so resume rebuilds the same agent.
-TrainDef with_warm_start_options(TrainDef def) {
-  if (!def.init_from.empty())
-    def.agent_options =
-        warm_start_options(def.agent, def.agent_options, *resolve_agent(def.init_from, default_models_dir()));
+TrainDef with_warm_start_options(TrainDef def, const Agent* source) {
+  if (source) def.agent_options = warm_start_options(def.agent, def.agent_options, *source);
   return def;
 }
 
@@ -421,7 +424,8 @@ fs::path latest_agent_checkpoint(const fs::path& dir) { return read_latest(dir).
 // ---------------------------------------------------------------- training
 
 Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, distributed::Communicator* job)
-    : def_((check(def), with_warm_start_options(std::move(def)))),
+    : warm_source_((check(def), warm_source_of(def))),
+      def_(with_warm_start_options(std::move(def), warm_source_.get())),
       job_(job ? *job : own_job_),
       agent_workers_(def_.threads),
       agent_(build_agent(def_)),
@@ -440,9 +444,9 @@ Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, di
   }
   // A warm start replaces the seeded init before anything reads the weights
   // (again on resume: a run killed before its first checkpoint restarts from it).
-  if (!def_.init_from.empty()) {
-    const auto source = resolve_agent(def_.init_from, default_models_dir());
-    warm_start_ = warm_start(*agent_, *source, def_.init_from);
+  if (warm_source_) {
+    warm_start_ = warm_start(*agent_, *warm_source_, def_.init_from);
+    warm_source_.reset();
   }
   agent_->set_workers(&agent_workers_);
   agent_->set_trained_for(trained_for_);

@@ -129,6 +129,9 @@ class Trainer {
   bool writes() const { return job_.rank() == 0; }  // rank 0 alone writes the run folder
   void write_validation_csv(const std::filesystem::path& dir) const;
 
+  // --init-from's model, read once before def_ (whose agent options follow it);
+  // released once its weights are copied.
+  std::unique_ptr<Agent> warm_source_;
   TrainDef def_;
   distributed::SoloCommunicator own_job_;  // the job when none is given
   distributed::Communicator& job_;
