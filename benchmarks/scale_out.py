@@ -24,7 +24,7 @@ import tempfile
 PRESETS = {
     # The target: moe, N=50, K=3, batch 64.
     "moe": ["--agent", "moe", "--waypoints", "50", "--robots", "3", "--batch", "64"],
-    # How minmax-depot was trained (models/README.md), at its mean N and K.
+    # How minmax-depot's first run trained (models/README.md), at its mean N and K.
     "fleet": ["--agent", "fleet", "--waypoints", "60", "--robots", "6", "--objective", "max", "--depot", "first",
               "--min-per-robot", "0", "--lambda", "0", "--baseline", "instance", "--samples-per-instance", "8",
               "--batch", "32", "--lr", "0.0001"],
