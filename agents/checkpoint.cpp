@@ -236,7 +236,8 @@ std::unique_ptr<Agent> load_agent(const std::filesystem::path& path) {
     // Options such as hidden=4096 may ask for more than the file holds: refused before allocating.
     const ParameterBudget budget(reader.value_count(), "the header's options build an agent with more parameters than "
                                                        "the file's " + std::to_string(reader.value_count()) + " values");
-    agent = make_agent(h.agent, h.dims, h.options);
+    // An option the header lacks was added after the file was written: the file means its legacy value.
+    agent = make_agent(h.agent, h.dims, with_legacy_values(agent_spec(h.agent).options, h.options));
   } catch (const Error& e) {
     reader.fail(e.what());
   }

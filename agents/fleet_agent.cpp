@@ -12,13 +12,20 @@
 //   `robot_layers` times:                     robots look at the waypoints, then at each other
 //     R = R + MHA(n(R) -> Ĥ);  R = R + MHSA(n(R));  R = R + ff(n(R))
 //   R̂ = n(R)
-//   u(n, k) = ⟨Ĥ_n·Wq, R̂_k·Wk⟩ / √d
+//   κ_k = R̂_k·Wk + bk, with centre: minus the instance's mean over its K robots
+//   u(n, k) = ⟨Ĥ_n·Wq, κ_k⟩ / √d
 //             − β_m·prior(n, k) with seeds: prior 1 where the seeds' clustering did not
 //               give n to k (else 0), β_m = softplus([mean_n Ĥ_n, fit_m, log K]·wg + bg) a
 //               per-instance gate, fit_m how tightly the seeds fit (robot_seeds.hpp)
 //               (wg = 0, β = 0.5 at init, Wk scaled by 1/10 so u starts near 0): a fresh
 //               agent allocates as its seeds do, and training learns where to depart
 //   logits = clip·tanh(u) for clip > 0 (Kool et al.'s bounded logits), else u
+// Why centre the keys: softmax over k ignores a shift common to a waypoint's
+// K logits, so the policy gradient never holds that shift back, and Adam's
+// steps of fixed size let it drift; once it is a few units, clip·tanh
+// saturates all K logits alike: the policy is uniform and its gradient 0 for
+// good (an uncentred run from scratch on N up to 200, seed 1, did that within
+// 100 steps). With the keys centred, Σ_k u(n, k) = 0 and no such shift exists.
 // Robots with their own docks are told apart by their tokens; where they are
 // interchangeable (free or shared depots) only the code tells them apart. The
 // code spreads K robots evenly round a circle, whatever K is: a learned table
@@ -57,6 +64,10 @@ constexpr OptionSpec fleet_options[] = {
     {"ff", "128", "hidden units of each feed-forward, 1..4096"},
     {"harmonics", "2", "harmonics of the robots' circle code, 1..16"},
     {"clip", "10", "logits = clip·tanh(u) (0: raw u), 0..100"},
+    {"centre", "1",
+     "1: the robots' keys minus their mean, so a waypoint's K logits sum to 0 before the clip and cannot saturate "
+     "together; 0: raw keys (checkpoints and runs from before the option)",
+     "0"},
     {"seeds", "none",
      "none (robots apart by their circle code), kmeans or single-link (robot tokens get the parts of that "
      "clustering, logits a gated prior towards it): for free or shared depots"},
@@ -112,6 +123,7 @@ class FleetAgent final : public Agent {
       : Agent("fleet", dims, options),
         harmonics_(int_option("fleet", options, "harmonics", 1, 16)),
         clip_(int_option("fleet", options, "clip", 0, 100)),
+        centre_(int_option("fleet", options, "centre", 0, 1) == 1),
         seeds_(seed_method(options)),
         seeded_(seeds_.has_value()),
         embed_(dims.features, checked_dim(options)),
@@ -230,6 +242,10 @@ class FleetAgent final : public Agent {
     key_.forward_tasks(robot_out_, k_, pool);
     const double scale = 1.0 / std::sqrt(static_cast<double>(embed_.outputs()));
     run_tasks(pool, obs.m, [&](int m) {
+      if (centre_) {
+        auto keys = k_.middleRows(m * k_count, k_count);
+        keys.rowwise() -= keys.colwise().mean();
+      }
       auto u = logits.instance(m);
       u.noalias() = scale * q_.middleRows(m * n, n) * k_.middleRows(m * k_count, k_count).transpose();
       if (seeded_) u -= softplus(gate_z_(m, 0)) * prior_.middleRows(m * n, n);
@@ -257,7 +273,10 @@ class FleetAgent final : public Agent {
       if (seeded_)
         gate_dz_(m, 0) = -(du.array() * prior_.middleRows(m * n, n).array()).sum() * sigmoid(gate_z_(m, 0));
       dq_.middleRows(m * n, n).noalias() = scale * du * k_.middleRows(m * k_count, k_count);
-      dk_.middleRows(m * k_count, k_count).noalias() = scale * du.transpose() * q_.middleRows(m * n, n);
+      auto dk = dk_.middleRows(m * k_count, k_count);
+      dk.noalias() = scale * du.transpose() * q_.middleRows(m * n, n);
+      // Centring is a projection (I − 11ᵀ/K), its own transpose: the raw keys' gradient is the centred one's, centred.
+      if (centre_) dk.rowwise() -= dk.colwise().mean();
     });
     query_.gradient_tasks(waypoints_, dq_, pool);
     key_.gradient_tasks(robot_out_, dk_, pool);
@@ -291,6 +310,7 @@ class FleetAgent final : public Agent {
 
   int harmonics_;
   double clip_;
+  bool centre_;  // κ = keys minus their mean over the instance's robots
   std::optional<SeedMethod> seeds_;
   bool seeded_;
   Linear embed_, robot_embed_;
@@ -301,7 +321,7 @@ class FleetAgent final : public Agent {
   Linear gate_;  // with seeds: z_m = [mean_n Ĥ_n, fit_m, log K]·wg + bg, β_m = softplus(z_m)
   std::vector<RowMatrix> stream_, robot_stream_;  // residual streams entering each layer; back(): after the last
   RowMatrix waypoints_, tokens_, robot_out_;       // Ĥ, t, R̂
-  RowMatrix q_, k_, du_, dq_, dk_;
+  RowMatrix q_, k_, du_, dq_, dk_;  // k_: κ, centred when centre_
   RowMatrix waypoint_grad_, robot_grad_, grad_, scratch_;
   RowMatrix seed_tokens_, prior_;                 // (M·K)×5 seeds, (M·N)×K prior
   RowMatrix pooled_, gate_z_, gate_dz_, pooled_grad_;  // M×(d+2), M×1, M×1, M×(d+2)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <utility>
 
 #include "env/error.hpp"
 
@@ -50,6 +51,23 @@ AgentOptions resolve_options(std::string_view agent, std::span<const OptionSpec>
     it->second = value;
   }
   return resolved;
+}
+
+namespace {
+AgentOptions with_values_for_legacy_keys(std::span<const OptionSpec> specs, AgentOptions options, bool legacy) {
+  for (const OptionSpec& spec : specs)
+    if (!spec.legacy_value.empty())
+      options.emplace(spec.key, legacy ? spec.legacy_value : spec.default_value);  // a key already there stays
+  return options;
+}
+}  // namespace
+
+AgentOptions with_legacy_values(std::span<const OptionSpec> specs, AgentOptions written) {
+  return with_values_for_legacy_keys(specs, std::move(written), true);
+}
+
+AgentOptions with_pinned_values(std::span<const OptionSpec> specs, AgentOptions given) {
+  return with_values_for_legacy_keys(specs, std::move(given), false);
 }
 
 int int_option(std::string_view agent, const AgentOptions& options, std::string_view key, int min, int max) {

@@ -110,10 +110,13 @@ std::unique_ptr<Agent> warm_source_of(const TrainDef& def) {
   return def.init_from.empty() ? nullptr : resolve_agent(def.init_from, default_models_dir());
 }
 
-// --init-from: the options the user left out follow the source model's, and
-// are written into the run's config like given ones, so resume rebuilds the same agent.
-TrainDef with_warm_start_options(TrainDef def, const Agent* source) {
+// The run's agent options as its config records them. With --init-from, the
+// options the user left out follow the source model's, and are written like
+// given ones, so resume rebuilds the same agent; every option with a legacy
+// value is spelled out, so a resume never takes the run for an older one.
+TrainDef with_settled_options(TrainDef def, const Agent* source) {
   if (source) def.agent_options = warm_start_options(def.agent, def.agent_options, *source);
+  def.agent_options = with_pinned_values(agent_spec(def.agent).options, std::move(def.agent_options));
   return def;
 }
 
@@ -368,7 +371,8 @@ TrainDef read_train_def(const fs::path& path) {
   TrainDef def;
   try {
     def.agent = j.at("agent").get<std::string>();
-    def.agent_options = j.at("agent_options").get<AgentOptions>();
+    // A run recorded before an option existed keeps what that option's legacy value means.
+    def.agent_options = with_legacy_values(agent_spec(def.agent).options, j.at("agent_options").get<AgentOptions>());
     def.waypoints = j.at("waypoints").get<int>();
     def.problem.robots = j.at("robots").get<int>();
     def.problem.objective = parse_objective(j.at("objective").get<std::string>());
@@ -425,7 +429,7 @@ fs::path latest_agent_checkpoint(const fs::path& dir) { return read_latest(dir).
 
 Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, distributed::Communicator* job)
     : warm_source_((check(def), warm_source_of(def))),
-      def_(with_warm_start_options(std::move(def), warm_source_.get())),
+      def_(with_settled_options(std::move(def), warm_source_.get())),
       job_(job ? *job : own_job_),
       agent_workers_(def_.threads),
       agent_(build_agent(def_)),

@@ -238,6 +238,26 @@ TEST_F(AgentCheckpoint, HeaderShapesMustMatchTheFilesLength) {
   expect_rejected(lying, "bad checkpoint header");
 }
 
+// An option added after a file was written (fleet's `centre`) takes its legacy
+// value for that file, not today's default: an old model computes what it did.
+TEST_F(AgentCheckpoint, AnOptionTheHeaderLacksTakesItsLegacyValue) {
+  const auto written = dir_ / "fleet.ckpt", older = dir_ / "older.ckpt";
+  auto options = test::small_options("fleet");
+  options["centre"] = "0";
+  const auto agent = make_agent("fleet", {}, options, 1);
+  agent->save(written);
+  spit(older, with_header_edit(slurp(written), "\"centre\":\"0\",", ""));
+  ASSERT_EQ(slurp(older).find("centre"), std::string::npos);
+  const auto loaded = load_agent(older);
+  EXPECT_EQ(loaded->options().at("centre"), "0");
+  Pcg64 rng(3);
+  const auto in = test::random_input(*agent, 2, 6, 3, rng);
+  EXPECT_EQ(loaded->forward(in.obs, in.robots).data, agent->forward(in.obs, in.robots).data);
+  // Written today, the option is in the header: a fresh agent's default round-trips.
+  make_agent("fleet", {}, test::small_options("fleet"), 1)->save(written);
+  EXPECT_EQ(load_agent(written)->options().at("centre"), "1");
+}
+
 TEST_F(AgentCheckpoint, UnwritablePathIsAnErrorNamingIt) {
   try {
     agent_->save(dir_ / "no-such-folder" / "a.ckpt");

@@ -83,6 +83,40 @@ TEST(FleetAgent, LogitsStayWithinTheClip) {
   EXPECT_LE(agent->forward(in.obs, in.robots).data.cwiseAbs().maxCoeff(), 2.0);
 }
 
+// centre=1 (the default, checked above) and the raw keys of older models.
+TEST(FleetAgent, RawKeysHaveCheckedGradientsToo) {
+  auto options = test::small_options("fleet");
+  options["centre"] = "0";
+  auto agent = make_agent("fleet", {}, options, 11);
+  Pcg64 rng(12);
+  for (const ParamRef& p : agent->parameters()) *p.value += test::random_matrix(p.value->rows(), p.value->cols(), rng, 0.1);
+  for (int k : {1, 4}) {
+    const auto in = test::random_input(*agent, 2, 5, k, rng);
+    Batch r(2, 5, k);
+    r.data = test::random_matrix(10, k, rng);
+    test::expect_agent_gradients(*agent, in, r, "centre=0 K=" + std::to_string(k) + ": ");
+  }
+}
+
+// With centred keys a waypoint's K raw scores sum to 0, so no shift common to
+// them can push them into the clip together (what froze an uncentred run at
+// the uniform policy); with raw keys they do not.
+TEST(FleetAgent, CentredKeysLeaveNoShiftCommonToAWaypointsLogits) {
+  for (const char* centre : {"1", "0"}) {
+    auto agent = make_agent("fleet", {}, {{"clip", "0"}, {"centre", centre}}, 13);
+    for (const ParamRef& p : agent->parameters())
+      if (p.name == "key.bias") p.value->setConstant(0.5);  // a shift the raw keys pass on
+    Pcg64 rng(14);
+    const auto in = test::random_input(*agent, 2, 8, 3, rng);
+    const RowMatrix logits = agent->forward(in.obs, in.robots).data;
+    const double largest_row_sum = logits.rowwise().sum().cwiseAbs().maxCoeff();
+    if (std::string(centre) == "1")
+      EXPECT_LT(largest_row_sum, 1e-12 * (1.0 + logits.cwiseAbs().maxCoeff()));
+    else
+      EXPECT_GT(largest_row_sum, 1e-3);
+  }
+}
+
 TEST(FleetAgent, SeedsHaveCheckedGradientsForAnyK) {
   auto options = test::small_options("fleet");
   options["seeds"] = "kmeans";
@@ -149,6 +183,7 @@ TEST(FleetAgent, BadOptionsAreErrorsNamingThem) {
             std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"harmonics", "0"}}); }).find("harmonics"), std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"clip", "-1"}}); }).find("clip"), std::string::npos);
+  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"centre", "2"}}); }).find("centre"), std::string::npos);
 }
 
 }  // namespace mrta

@@ -41,6 +41,19 @@ TEST(AgentOptions, ResolveFillsDefaultsAndKeepsGivenValues) {
   EXPECT_EQ(resolve_options("mlp", specs, {{"layers", "3"}}), (AgentOptions{{"hidden", "128"}, {"layers", "3"}}));
 }
 
+// `centre` came later: a file without it meant "0", a new run spells out its "1".
+constexpr OptionSpec later_specs[] = {{"hidden", "128", "width"}, {"centre", "1", "later option", "0"}};
+
+TEST(AgentOptions, AKeyAddedLaterIsItsLegacyValueInOlderFilesAndSpelledOutInNewOnes) {
+  EXPECT_EQ(with_legacy_values(later_specs, {{"hidden", "8"}}), (AgentOptions{{"hidden", "8"}, {"centre", "0"}}));
+  EXPECT_EQ(with_legacy_values(later_specs, {{"centre", "1"}}), (AgentOptions{{"centre", "1"}}));
+  EXPECT_EQ(with_pinned_values(later_specs, {}), (AgentOptions{{"centre", "1"}}));
+  EXPECT_EQ(with_pinned_values(later_specs, {{"centre", "0"}}), (AgentOptions{{"centre", "0"}}));
+  // Options without a legacy value are left to resolve_options' defaults.
+  EXPECT_EQ(with_legacy_values(specs, {}), AgentOptions{});
+  EXPECT_EQ(with_pinned_values(specs, {}), AgentOptions{});
+}
+
 TEST(AgentOptions, UnknownKeyNamesItAndTheKnownOnes) {
   expect_error([] { resolve_options("mlp", specs, {{"hiden", "3"}}); }, {"'mlp'", "'hiden'", "hidden, layers"});
   expect_error([] { resolve_options("linear", {}, {{"hidden", "3"}}); }, {"'linear'", "'hidden'", "no options"});

@@ -361,6 +361,24 @@ TEST(Trainer, AnyKRunWithEveryLearnerOptionResumesExactly) {
   std::filesystem::remove_all(dir);
 }
 
+// A new run spells out `centre` (an option added later) in its config, so a
+// resume rebuilds the agent it trained; a config written before the option
+// existed reads as the raw keys that run trained with.
+TEST(Trainer, AnOptionAddedLaterIsRecordedByNewRunsAndLegacyInOlderConfigs) {
+  const auto dir = test::scratch_dir("trainer-legacy-option");
+  TrainDef def = fleet_def();
+  def.steps = 2;
+  def.validate_every = 2;
+  Trainer(def).run(dir, false, nullptr);
+  auto j = nlohmann::json::parse(file_text(dir / "config.json"));
+  EXPECT_EQ(j.at("agent_options").at("centre"), "1");
+  EXPECT_EQ(read_train_def(dir / "config.json").agent_options.at("centre"), "1");
+  j["agent_options"].erase("centre");
+  std::ofstream(dir / "config.json") << j.dump();
+  EXPECT_EQ(read_train_def(dir / "config.json").agent_options.at("centre"), "0");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trainer, ValidationCoversEveryDistributionAndTheEndsOfEachRange) {
   TrainDef def = fleet_def();
   def.distribution = Distribution::mixed;
