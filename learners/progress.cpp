@@ -58,4 +58,11 @@ void Progress::finish(const std::string& status) {
   std::fflush(stream_);
 }
 
+void Progress::warn(const std::string& message) {
+  // On a terminal the bar is cleared first and redrawn by the next update.
+  fmt::print(stream_, "{}mrta: warning: {}\n", terminal_ ? "\r\x1b[K" : "", message);
+  last_draw_ = {};
+  std::fflush(stream_);
+}
+
 }  // namespace mrta

@@ -1,5 +1,6 @@
 // Progress of long work: a one-line bar with ETA redrawn in place on a
-// terminal, plain lines every few percent in logs and CI, nothing when quiet.
+// terminal, plain lines every few percent in logs and CI, nothing when quiet
+// (but warnings).
 #pragma once
 
 #include <chrono>
@@ -18,6 +19,9 @@ class Progress {
   // Reports `done` units finished, with a short status (e.g. "cost 5.81").
   void update(int done, const std::string& status);
   void finish(const std::string& status);
+  // A line "mrta: warning: <message>" that stays, above the bar on a terminal.
+  // Printed when quiet too: quiet silences progress, not what went wrong.
+  void warn(const std::string& message);
 
  private:
   std::string label_;

@@ -20,6 +20,7 @@
 #include "env/rng.hpp"
 #include "env/rollout/map_sites.hpp"
 #include "learners/agent_allocator.hpp"
+#include "learners/frozen_run.hpp"
 #include "learners/reward.hpp"
 #include "learners/run_lock.hpp"
 #include "solvers/allocator.hpp"
@@ -715,6 +716,10 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
       }
     }
     metrics_.push_back(row);
+    if (auto frozen = frozen_run_warning(metrics_, def_.entropy); frozen && writes()) {
+      warnings_.push_back(*frozen);
+      if (progress) progress->warn(*frozen);
+    }
     if (progress && writes()) {
       std::string status = fmt::format("cost {:.3f}", row.mean_cost);
       for (auto it = metrics_.rbegin(); it != metrics_.rend(); ++it)

@@ -115,6 +115,8 @@ class Trainer {
   const TrainDef& def() const { return def_; }
   const SitePool* sites() const { return sites_.get(); }  // the map's site pool, or null
   const std::vector<MetricsRow>& metrics() const { return metrics_; }
+  // What run() warned about, in order (learners/frozen_run.hpp), also told to its Progress.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   const StepTraffic& step_traffic() const { return traffic_; }
 
   // Checkpoints of this trainer's state (agent + optimiser + step) into `dir`.
@@ -157,6 +159,7 @@ class Trainer {
   int step_ = 0;
   StepTraffic traffic_;
   std::vector<MetricsRow> metrics_;
+  std::vector<std::string> warnings_;
   std::optional<double> best_validation_;
 };
 

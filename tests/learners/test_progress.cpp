@@ -38,6 +38,24 @@ TEST(Progress, ResumedRunCountsFromWhereItStartedAndQuietPrintsNothing) {
   EXPECT_TRUE(run_progress(100, 0, true).empty());
 }
 
+TEST(Progress, WarningsAreLinesOfTheirOwnEvenWhenQuiet) {
+  for (const bool quiet : {false, true}) {
+    std::FILE* file = std::tmpfile();
+    {
+      Progress progress("train", 10, file, quiet);
+      progress.update(1, "cost 1.0");
+      progress.warn("the policy has been uniform");
+      progress.update(2, "cost 1.0");
+    }
+    std::rewind(file);
+    std::string text;
+    for (int c; (c = std::fgetc(file)) != EOF;) text.push_back(static_cast<char>(c));
+    std::fclose(file);
+    EXPECT_NE(text.find("mrta: warning: the policy has been uniform\n"), std::string::npos) << text;
+    EXPECT_EQ(text.find("train 1/10") != std::string::npos, !quiet) << text;
+  }
+}
+
 TEST(FormatDuration, ReadsLikeAClock) {
   EXPECT_EQ(format_duration(12.4), "12s");
   EXPECT_EQ(format_duration(187), "3m07s");

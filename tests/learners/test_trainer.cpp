@@ -10,6 +10,7 @@
 
 #include "env/error.hpp"
 #include "agents/checkpoint.hpp"
+#include "learners/frozen_run.hpp"
 #include "learners/run_lock.hpp"
 #include "learners/trainer.hpp"
 #include "test_support.hpp"
@@ -106,6 +107,39 @@ TEST(Trainer, BestAgentHoldsTheLowestValidationCost) {
   Trainer fresh(small_def());
   fresh.agent().load(dir / "checkpoints" / "best.agent");
   EXPECT_EQ(fresh.validate().mean_cost, best);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, ARunStuckAtTheUniformPolicyIsWarnedAboutOnceAndAHealthyOneNot) {
+  const auto dir = test::scratch_dir("trainer-frozen");
+  // An entropy bonus 10⁴ times the reward drives the policy to uniform and holds it there
+  // (the cosine schedule damps Adam's jitter around it): a run that does not learn, made on purpose.
+  TrainDef frozen = small_def();
+  frozen.waypoints = 10;
+  frozen.batch = 4;
+  frozen.entropy = 1e4;
+  frozen.adam.lr = 0.003;
+  frozen.lr_schedule = "cosine";
+  frozen.steps = 400;
+  frozen.validate_every = frozen.checkpoint_every = 400;
+  frozen.validation_size = 4;
+  Trainer stuck(frozen);
+  Progress quiet("train", frozen.steps, stderr, true);
+  testing::internal::CaptureStderr();
+  stuck.run(dir / "stuck", false, &quiet);
+  const std::string told = testing::internal::GetCapturedStderr();
+  ASSERT_EQ(stuck.warnings().size(), 1u) << told;
+  EXPECT_NE(stuck.warnings()[0].find("the policy has been uniform for 200 steps"), std::string::npos);
+  EXPECT_NE(stuck.warnings()[0].find("--entropy 10000"), std::string::npos) << stuck.warnings()[0];
+  EXPECT_NE(told.find("mrta: warning: " + stuck.warnings()[0]), std::string::npos) << told;
+  EXPECT_GE(uniform_policy_steps(stuck.metrics()), frozen_run_window);
+
+  TrainDef healthy = frozen;
+  healthy.entropy = 0.0;
+  healthy.lr_schedule = "constant";
+  Trainer learning(healthy);
+  learning.run(dir / "learning", false, nullptr);
+  EXPECT_TRUE(learning.warnings().empty()) << learning.warnings()[0];
   std::filesystem::remove_all(dir);
 }
 
