@@ -26,8 +26,9 @@
 // saturates all K logits alike: the policy is uniform and its gradient 0 for
 // good (an uncentred run from scratch on N up to 200, seed 1, did that within
 // 100 steps). With the keys centred, Σ_k u(n, k) = 0 and no such shift exists;
-// the one centred retrain of the shipped curriculum came out 1.1 % weaker
-// (docs/agents.md), so the uncentred keys stay an option.
+// centred retrains of the shipped curriculum came out 1.1 and 0.5 % weaker
+// in two seeds (docs/agents.md), so the uncentred keys stay an option, and
+// the trainer warns when a run freezes (learners/frozen_run.hpp).
 // Robots with their own docks are told apart by their tokens; where they are
 // interchangeable (free or shared depots) only the code tells them apart. The
 // code spreads K robots evenly round a circle, whatever K is: a learned table
