@@ -19,8 +19,8 @@ std::optional<std::string> frozen_run_warning(const std::vector<MetricsRow>& row
   std::string message = fmt::format(
       "step {}: the policy has been uniform for {} steps (mean entropy {:.4f} nats, log K = {:.4f} at K = {}; "
       "gradient norm {:.2g}): the run is not learning. A gradient norm near 0 means its logits have saturated "
-      "and it will not move again: start it afresh with another --seed or a lower --lr (fleet: keep its option "
-      "centre=1)",
+      "and it will not move again: start it afresh with another --seed or a lower --lr (for fleet, its option "
+      "centre=1, the default, prevents this)",
       last.step, frozen_run_window, last.entropy, std::log(static_cast<double>(last.robots)), last.robots,
       last.grad_norm);
   if (entropy_bonus > 0)
