@@ -1,13 +1,13 @@
 // Noticing a run that has stopped learning because its policy went uniform.
-// A softmax policy whose every waypoint has K equal probabilities (mean
-// entropy log K nats) has, through the agents' clip·tanh logits, a policy
-// gradient of about zero, so the run never leaves that point: fleet with
-// centre=0 froze there within 100 steps on N up to 200 (docs/agents.md), its
-// gradient norm 0.0003 where a learning run's is about 3, and would have
-// trained on for an hour at the uniform policy's cost. A policy that stays
-// uniform for other reasons (an --entropy bonus that outweighs the reward) is
-// not learning either. The trainer warns once when the last
-// `frozen_run_window` steps were all uniform.
+// `fleet` with uncentred keys (centre=0) can push all K logits of every
+// waypoint into its clip·tanh saturation together: the policy is then uniform
+// (mean entropy log K nats) and its gradient about 0 for good. On N up to 200
+// it did so within 50 steps (docs/agents.md), gradient norms 0.001-0.1 where a
+// learning run's are about 3, and would have trained on for an hour at the
+// uniform policy's cost. A policy held uniform for another reason (an
+// --entropy bonus that outweighs the reward) is not learning either. A policy
+// that merely starts near uniform and learns leaves the band within a few
+// steps. The trainer warns once per session (a resumed run is told again).
 #pragma once
 
 #include <optional>
@@ -18,19 +18,26 @@
 
 namespace mrta {
 
-inline constexpr int frozen_run_window = 200;          // steps in a row
-// entropy ≥ this · log K counts as uniform. The frozen run sat at log K to all digits shown, while
-// a fresh policy that is learning leaves this band within a few steps.
+inline constexpr int frozen_run_window = 200;  // the last steps looked at
+// A run is frozen when this many of the window's steps had a uniform policy: not all,
+// because a frozen policy still twitches out of the band now and then (the N ≤ 200 run
+// left it for one step in about 200).
+inline constexpr int frozen_run_uniform_steps = 190;
+// entropy ≥ this · log K counts as uniform; the frozen runs sat at 0.99999 and above.
 inline constexpr double uniform_entropy_share = 0.9999;
 
-// How many of the last rows had a uniform policy (entropy ≥ uniform_entropy_share · log K
-// of the row's K). A row with K ≤ 1 (no choice) or K unknown (0, a metrics.csv from
-// before the robots column) ends the count.
-int uniform_policy_steps(const std::vector<MetricsRow>& rows);
+// How many of the last frozen_run_window rows (or of all, if fewer) had a uniform policy:
+// entropy ≥ uniform_entropy_share · log K of the row's K. A row with K ≤ 1 (no choice) or
+// K unknown (0, a metrics.csv from before the robots column) does not count as uniform.
+int uniform_steps_in_window(const std::vector<MetricsRow>& rows);
 
-// The warning for the run whose rows these are, exactly when the last row completes a
-// window of frozen_run_window uniform steps (so once per frozen stretch); else nothing.
-// entropy_bonus: the run's β (--entropy), named in the warning as a possible cause when > 0.
-std::optional<std::string> frozen_run_warning(const std::vector<MetricsRow>& rows, double entropy_bonus);
+// What the warning may name as causes.
+struct FrozenRunCauses {
+  double entropy_bonus = 0.0;    // the run's β (--entropy); named when > 0
+  bool uncentred_fleet = false;  // fleet with centre=0, whose logits can saturate together
+};
+
+// The warning for the run whose rows these are, if it is frozen by the rule above; else nothing.
+std::optional<std::string> frozen_run_warning(const std::vector<MetricsRow>& rows, const FrozenRunCauses& causes);
 
 }  // namespace mrta

@@ -701,6 +701,11 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
     write_validation_csv(dir);
     write_file_atomically(dir / "curve.svg", plots::training_curve_svg(training_curve(metrics_, curve_title(def_))));
   };
+  // What a warning about a run stuck at the uniform policy may name as its causes.
+  const auto centre = def_.agent_options.find("centre");
+  const FrozenRunCauses frozen_causes{
+      def_.entropy, def_.agent == "fleet" && centre != def_.agent_options.end() && centre->second == "0"};
+  bool told_frozen = false;  // once per session: a resumed run that is still frozen is told again
   while (step_ < def_.steps) {
     MetricsRow row = train_step();
     const bool last = step_ == def_.steps;
@@ -716,9 +721,12 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
       }
     }
     metrics_.push_back(row);
-    if (auto frozen = frozen_run_warning(metrics_, def_.entropy); frozen && writes()) {
-      warnings_.push_back(*frozen);
-      if (progress) progress->warn(*frozen);
+    if (writes() && !told_frozen) {
+      if (auto frozen = frozen_run_warning(metrics_, frozen_causes)) {
+        told_frozen = true;
+        warnings_.push_back(*frozen);
+        if (progress) progress->warn(*frozen);
+      }
     }
     if (progress && writes()) {
       std::string status = fmt::format("cost {:.3f}", row.mean_cost);

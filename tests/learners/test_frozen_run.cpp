@@ -27,44 +27,56 @@ std::vector<MetricsRow> run_rows(int learning, int uniform) {
 }
 }  // namespace
 
-TEST(FrozenRun, CountsTheTrailingUniformStepsOfEachRowsK) {
-  EXPECT_EQ(uniform_policy_steps({}), 0);
-  EXPECT_EQ(uniform_policy_steps(run_rows(10, 0)), 0);
-  EXPECT_EQ(uniform_policy_steps(run_rows(10, 7)), 7);
-  EXPECT_EQ(uniform_policy_steps(run_rows(0, 7)), 7);
+TEST(FrozenRun, CountsTheWindowsUniformStepsAtEachRowsK) {
+  EXPECT_EQ(uniform_steps_in_window({}), 0);
+  EXPECT_EQ(uniform_steps_in_window(run_rows(10, 0)), 0);
+  EXPECT_EQ(uniform_steps_in_window(run_rows(10, 7)), 7);
+  EXPECT_EQ(uniform_steps_in_window(run_rows(0, 500)), frozen_run_window);  // only the last window counts
+  EXPECT_EQ(uniform_steps_in_window(run_rows(0, 7)), 7);
   // Just inside and just outside the tolerance.
   auto rows = run_rows(0, 3);
   rows.back().entropy = std::log(2.0) * (uniform_entropy_share + 1e-6);  // the third row: K = 2
-  EXPECT_EQ(uniform_policy_steps(rows), 3);
+  EXPECT_EQ(uniform_steps_in_window(rows), 3);
   rows.back().entropy = std::log(2.0) * (uniform_entropy_share - 1e-6);
-  EXPECT_EQ(uniform_policy_steps(rows), 0);
+  EXPECT_EQ(uniform_steps_in_window(rows), 2);
 }
 
 TEST(FrozenRun, OneRobotOrAnUnknownKIsNeverUniform) {
   auto rows = run_rows(0, 5);
   rows.push_back(row(6, 1, 0.0));  // K = 1: entropy 0 = log 1, yet nothing to choose
-  EXPECT_EQ(uniform_policy_steps(rows), 0);
-  rows.back() = row(6, 0, 0.0);  // an old metrics.csv without the robots column
-  EXPECT_EQ(uniform_policy_steps(rows), 0);
+  rows.push_back(row(7, 0, 0.0));  // an old metrics.csv without the robots column
+  EXPECT_EQ(uniform_steps_in_window(rows), 5);
 }
 
-TEST(FrozenRun, WarnsOnceWhenTheWindowFillsAndAgainOnlyAfterTheRunMoved) {
-  auto rows = run_rows(50, frozen_run_window - 1);
-  EXPECT_FALSE(frozen_run_warning(rows, 0.0));
+TEST(FrozenRun, AWindowMostlyUniformIsFrozenThoughThePolicyTwitches) {
+  const FrozenRunCauses none;
+  auto rows = run_rows(50, frozen_run_uniform_steps - 1);
+  EXPECT_FALSE(frozen_run_warning(rows, none));
   rows.push_back(row(static_cast<int>(rows.size()) + 1, 4, std::log(4.0)));
-  const auto warning = frozen_run_warning(rows, 0.0);
+  const auto warning = frozen_run_warning(rows, none);
   ASSERT_TRUE(warning);
-  EXPECT_NE(warning->find("step 250: the policy has been uniform for 200 steps"), std::string::npos) << *warning;
+  EXPECT_NE(warning->find("step 240: the policy was uniform in 190 of the last 200 steps"), std::string::npos)
+      << *warning;
   EXPECT_NE(warning->find("at K = 4"), std::string::npos) << *warning;
   EXPECT_NE(warning->find("gradient norm 0.0003"), std::string::npos) << *warning;
-  EXPECT_EQ(warning->find("--entropy"), std::string::npos) << *warning;  // no bonus, so not named as a cause
-  EXPECT_NE(frozen_run_warning(rows, 0.5)->find("the entropy bonus (--entropy 0.5) outweighs the reward"),
-            std::string::npos);
-  rows.push_back(row(static_cast<int>(rows.size()) + 1, 4, std::log(4.0)));
-  EXPECT_FALSE(frozen_run_warning(rows, 0.0));  // the same frozen stretch
-  rows.push_back(row(static_cast<int>(rows.size()) + 1, 4, 0.5));
-  for (int i = 0; i < frozen_run_window; ++i) rows.push_back(row(static_cast<int>(rows.size()) + 1, 4, std::log(4.0)));
-  EXPECT_TRUE(frozen_run_warning(rows, 0.0));  // a second stretch after the policy moved
+  // A frozen policy's one-step excursions out of the band (one in twenty here) do not hide it.
+  auto twitching = run_rows(0, 400);
+  for (std::size_t i = 0; i < twitching.size(); i += 20) twitching[i].entropy *= 0.9;
+  EXPECT_TRUE(frozen_run_warning(twitching, none));
+  // Eleven in the window are too many.
+  twitching[twitching.size() - 5].entropy *= 0.9;
+  EXPECT_FALSE(frozen_run_warning(twitching, none));
+}
+
+TEST(FrozenRun, NamesOnlyTheCausesThatApply) {
+  const auto rows = run_rows(0, frozen_run_window);
+  const auto plain = frozen_run_warning(rows, {});
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(plain->find("--entropy"), std::string::npos) << *plain;
+  EXPECT_EQ(plain->find("centre"), std::string::npos) << *plain;
+  const auto named = frozen_run_warning(rows, {.entropy_bonus = 0.5, .uncentred_fleet = true});
+  EXPECT_NE(named->find("the entropy bonus (--entropy 0.5) outweighs the reward"), std::string::npos) << *named;
+  EXPECT_NE(named->find("fleet's option centre=1"), std::string::npos) << *named;
 }
 
 }  // namespace mrta

@@ -44,14 +44,14 @@ TEST(Progress, WarningsAreLinesOfTheirOwnEvenWhenQuiet) {
     {
       Progress progress("train", 10, file, quiet);
       progress.update(1, "cost 1.0");
-      progress.warn("the policy has been uniform");
+      progress.warn("the policy was uniform");
       progress.update(2, "cost 1.0");
     }
     std::rewind(file);
     std::string text;
     for (int c; (c = std::fgetc(file)) != EOF;) text.push_back(static_cast<char>(c));
     std::fclose(file);
-    EXPECT_NE(text.find("mrta: warning: the policy has been uniform\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("mrta: warning: the policy was uniform\n"), std::string::npos) << text;
     EXPECT_EQ(text.find("train 1/10") != std::string::npos, !quiet) << text;
   }
 }

@@ -129,10 +129,20 @@ TEST(Trainer, ARunStuckAtTheUniformPolicyIsWarnedAboutOnceAndAHealthyOneNot) {
   stuck.run(dir / "stuck", false, &quiet);
   const std::string told = testing::internal::GetCapturedStderr();
   ASSERT_EQ(stuck.warnings().size(), 1u) << told;
-  EXPECT_NE(stuck.warnings()[0].find("the policy has been uniform for 200 steps"), std::string::npos);
+  EXPECT_NE(stuck.warnings()[0].find("of the last 200 steps"), std::string::npos) << stuck.warnings()[0];
   EXPECT_NE(stuck.warnings()[0].find("--entropy 10000"), std::string::npos) << stuck.warnings()[0];
   EXPECT_NE(told.find("mrta: warning: " + stuck.warnings()[0]), std::string::npos) << told;
-  EXPECT_GE(uniform_policy_steps(stuck.metrics()), frozen_run_window);
+  EXPECT_GE(uniform_steps_in_window(stuck.metrics()), frozen_run_uniform_steps);
+  EXPECT_EQ(stuck.warnings()[0].find("centre"), std::string::npos);  // an mlp run: fleet's cure is not offered
+
+  // Resumed while still uniform, it is told again (once a session), on its first step.
+  TrainDef longer = frozen;
+  longer.steps = frozen.steps + 10;
+  Trainer resumed(longer);
+  resumed.run(dir / "stuck", true, nullptr);
+  ASSERT_EQ(resumed.warnings().size(), 1u);
+  EXPECT_NE(resumed.warnings()[0].find("step 401: the policy was uniform in"), std::string::npos)
+      << resumed.warnings()[0];
 
   TrainDef healthy = frozen;
   healthy.entropy = 0.0;
@@ -398,6 +408,26 @@ TEST(Trainer, AnyKRunWithEveryLearnerOptionResumesExactly) {
 // A new run spells out `centre` (an option added later) in its config, so a
 // resume rebuilds the agent it trained; a config written before the option
 // existed reads as the raw keys that run trained with.
+TEST(Trainer, AFrozenUncentredFleetRunIsOfferedCentring) {
+  const auto dir = test::scratch_dir("trainer-frozen-fleet");
+  // Uncentred keys and a rate 30 times the shipped models': the logits saturate at the clip
+  // together within 50 steps and the gradient vanishes, as the N ≤ 200 run of docs/agents.md did.
+  TrainDef def = fleet_def();
+  def.agent_options["centre"] = "0";
+  def.entropy = 0.0;
+  def.adam.lr = 0.03;
+  def.lr_schedule = "constant";
+  def.steps = 400;
+  def.validate_every = def.checkpoint_every = 400;
+  Trainer trainer(def);
+  trainer.run(dir, false, nullptr);
+  EXPECT_LT(trainer.metrics().back().grad_norm, 1e-3);
+  ASSERT_EQ(trainer.warnings().size(), 1u);
+  EXPECT_NE(trainer.warnings()[0].find("fleet's option centre=1"), std::string::npos) << trainer.warnings()[0];
+  EXPECT_EQ(trainer.warnings()[0].find("--entropy"), std::string::npos) << trainer.warnings()[0];
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trainer, AnOptionAddedLaterIsRecordedByNewRunsAndLegacyInOlderConfigs) {
   const auto dir = test::scratch_dir("trainer-legacy-option");
   TrainDef def = fleet_def();
