@@ -8,10 +8,11 @@
 namespace mrta {
 
 int uniform_steps_in_window(const std::vector<MetricsRow>& rows) {
-  const auto window = std::min<std::size_t>(rows.size(), frozen_run_window);
-  return static_cast<int>(std::count_if(rows.end() - static_cast<std::ptrdiff_t>(window), rows.end(), [](const MetricsRow& r) {
+  const auto window = static_cast<std::ptrdiff_t>(std::min<std::size_t>(rows.size(), frozen_run_window));
+  const auto uniform = [](const MetricsRow& r) {
     return r.robots > 1 && r.entropy >= uniform_entropy_share * std::log(static_cast<double>(r.robots));
-  }));
+  };
+  return static_cast<int>(std::count_if(rows.end() - window, rows.end(), uniform));
 }
 
 std::optional<std::string> frozen_run_warning(const std::vector<MetricsRow>& rows, const FrozenRunCauses& causes) {
