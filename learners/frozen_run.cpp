@@ -23,8 +23,8 @@ std::optional<std::string> frozen_run_warning(const std::vector<MetricsRow>& row
       "step {}: the policy was uniform in {} of the last {} steps (mean entropy {:.4f} nats, log K = {:.4f} at "
       "K = {}; gradient norm {:.2g}): the run is not learning. A gradient norm near 0 means its logits have "
       "saturated and it will not move again: start it afresh with another --seed or a lower --lr",
-      last.step, uniform, std::min<std::size_t>(rows.size(), frozen_run_window), last.entropy, std::log(static_cast<double>(last.robots)), last.robots,
-      last.grad_norm);
+      last.step, uniform, std::min<std::size_t>(rows.size(), frozen_run_window), last.entropy,
+      std::log(static_cast<double>(last.robots)), last.robots, last.grad_norm);
   if (causes.uncentred_fleet)
     message += " (or with fleet's option centre=1, which keeps its logits from saturating together)";
   if (causes.entropy_bonus > 0)
