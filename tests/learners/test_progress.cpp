@@ -8,18 +8,26 @@
 namespace mrta {
 
 namespace {
-std::string run_progress(int total, int first, bool quiet) {
+// What `use` printed through a Progress writing to a temporary file.
+template <typename Use>
+std::string printed(int total, bool quiet, Use use) {
   std::FILE* file = std::tmpfile();
   {
     Progress progress("train", total, file, quiet);
-    for (int done = first + 1; done <= total; ++done) progress.update(done, "cost 1.0");
-    progress.finish("ok");
+    use(progress);
   }
   std::rewind(file);
   std::string text;
   for (int c; (c = std::fgetc(file)) != EOF;) text.push_back(static_cast<char>(c));
   std::fclose(file);
   return text;
+}
+
+std::string run_progress(int total, int first, bool quiet) {
+  return printed(total, quiet, [&](Progress& progress) {
+    for (int done = first + 1; done <= total; ++done) progress.update(done, "cost 1.0");
+    progress.finish("ok");
+  });
 }
 }  // namespace
 
@@ -40,17 +48,11 @@ TEST(Progress, ResumedRunCountsFromWhereItStartedAndQuietPrintsNothing) {
 
 TEST(Progress, WarningsAreLinesOfTheirOwnEvenWhenQuiet) {
   for (const bool quiet : {false, true}) {
-    std::FILE* file = std::tmpfile();
-    {
-      Progress progress("train", 10, file, quiet);
+    const std::string text = printed(10, quiet, [](Progress& progress) {
       progress.update(1, "cost 1.0");
       progress.warn("the policy was uniform");
       progress.update(2, "cost 1.0");
-    }
-    std::rewind(file);
-    std::string text;
-    for (int c; (c = std::fgetc(file)) != EOF;) text.push_back(static_cast<char>(c));
-    std::fclose(file);
+    });
     EXPECT_NE(text.find("mrta: warning: the policy was uniform\n"), std::string::npos) << text;
     EXPECT_EQ(text.find("train 1/10") != std::string::npos, !quiet) << text;
   }

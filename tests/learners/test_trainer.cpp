@@ -405,9 +405,6 @@ TEST(Trainer, AnyKRunWithEveryLearnerOptionResumesExactly) {
   std::filesystem::remove_all(dir);
 }
 
-// A new run spells out `centre` (an option added later) in its config, so a
-// resume rebuilds the agent it trained; a config written before the option
-// existed reads as the raw keys that run trained with.
 TEST(Trainer, AFrozenUncentredFleetRunIsOfferedCentring) {
   const auto dir = test::scratch_dir("trainer-frozen-fleet");
   // Uncentred keys and a rate 30 times the shipped models': the logits saturate at the clip
@@ -428,6 +425,9 @@ TEST(Trainer, AFrozenUncentredFleetRunIsOfferedCentring) {
   std::filesystem::remove_all(dir);
 }
 
+// A new run spells out `centre` (an option added later) in its config, so a
+// resume rebuilds the agent it trained; a config written before the option
+// existed reads as the raw keys that run trained with.
 TEST(Trainer, AnOptionAddedLaterIsRecordedByNewRunsAndLegacyInOlderConfigs) {
   const auto dir = test::scratch_dir("trainer-legacy-option");
   TrainDef def = fleet_def();
