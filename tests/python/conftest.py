@@ -3,10 +3,18 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
 
 import pytest
 
 SOURCE_DIR = pathlib.Path(os.environ.get("MRTA_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
+MRTA = pathlib.Path(os.environ.get("MRTA_CLI_PATH", SOURCE_DIR / "build" / "mrta"))
+
+
+def run_benchmark_script(name, *args, mrta=MRTA, timeout=240):
+    """The completed run of benchmarks/NAME --mrta MRTA ARGS... (the scripts' own tests)."""
+    return subprocess.run([sys.executable, str(SOURCE_DIR / "benchmarks" / name), "--mrta", str(mrta), *map(str, args)],
+                          capture_output=True, text=True, timeout=timeout)
 
 
 @pytest.fixture(scope="session")

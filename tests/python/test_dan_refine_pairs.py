@@ -5,22 +5,14 @@ Here rather than under tests/benchmarks/ because this is where CTest runs pytest
 """
 import csv
 import json
-import os
-import pathlib
-import subprocess
-import sys
 
 import pytest
 
-from conftest import SOURCE_DIR
-
-SCRIPT = SOURCE_DIR / "benchmarks" / "dan_refine_pairs.py"
-MRTA = pathlib.Path(os.environ.get("MRTA_CLI_PATH", SOURCE_DIR / "build" / "mrta"))
+from conftest import run_benchmark_script
 
 
 def run_script(*args):
-    return subprocess.run([sys.executable, str(SCRIPT), "--mrta", str(MRTA), *map(str, args)],
-                          capture_output=True, text=True, timeout=240)
+    return run_benchmark_script("dan_refine_pairs.py", *args)
 
 
 @pytest.mark.parametrize("args, message", [
@@ -37,8 +29,7 @@ def test_bad_input_exits_2_naming_it(cli, tmp_path, args, message):
 
 
 def test_a_missing_program_exits_2(tmp_path):
-    r = subprocess.run([sys.executable, str(SCRIPT), "--mrta", str(tmp_path / "nope"), "--out", str(tmp_path)],
-                       capture_output=True, text=True, timeout=60)
+    r = run_benchmark_script("dan_refine_pairs.py", "--out", tmp_path, mrta=tmp_path / "nope", timeout=60)
     assert r.returncode == 2
     assert "no such program" in r.stderr
 
