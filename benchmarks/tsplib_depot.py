@@ -102,7 +102,7 @@ def main():
               "machine": platform.processor() or platform.machine(), "rows": rows, "summary": summary}
     with open(os.path.join(args.out, "tsplib_depot.json"), "w") as f:
         json.dump(record, f, indent=2)
-    lines = ["# Min-max from a shared depot (waypoint 0) on every TSPLIB instance", "",
+    lines = [f"# Min-max from a shared depot (waypoint 0) on the {len(instances)} TSPLIB instances in the data folder", "",
              f"- command: `{record['command']}`", f"- date: {record['date']}", "",
              "Makespan in the instance's units, one solve per cell; in brackets the gap to kmeans.", "",
              "| instance | K | " + " | ".join(methods) + " |", "|---|---|" + "---|" * len(methods)]
