@@ -54,6 +54,11 @@ def cost(mrta, instance, robots, extra):
         fail(f"{' '.join(command)}: no cost in its --json output")
 
 
+def gap_pct(costs, method):
+    """How far METHOD's makespan is above kmeans' in one cell, in %."""
+    return 100.0 * (costs[method] / costs["kmeans"] - 1.0)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--mrta", default="build/mrta")
@@ -94,7 +99,7 @@ def main():
 
     summary = []
     for m in methods[1:]:
-        gaps = [100.0 * (r["costs"][m] / r["costs"]["kmeans"] - 1.0) for r in rows]
+        gaps = [gap_pct(r["costs"], m) for r in rows]
         summary.append({"method": m, "below_kmeans": sum(g < 0 for g in gaps), "cells": len(gaps),
                         "mean_vs_kmeans_pct": statistics.mean(gaps), "worst_vs_kmeans_pct": max(gaps)})
     os.makedirs(args.out, exist_ok=True)
@@ -108,7 +113,7 @@ def main():
              "| instance | K | " + " | ".join(methods) + " |", "|---|---|" + "---|" * len(methods)]
     for r in rows:
         cells = [f"{r['costs']['kmeans']:.1f}"]
-        cells += [f"{r['costs'][m]:.1f} ({100.0 * (r['costs'][m] / r['costs']['kmeans'] - 1.0):+.1f} %)" for m in methods[1:]]
+        cells += [f"{r['costs'][m]:.1f} ({gap_pct(r['costs'], m):+.1f} %)" for m in methods[1:]]
         lines.append(f"| {r['instance']} | {r['robots']} | " + " | ".join(cells) + " |")
     lines += ["", "| method | cells below kmeans | mean gap to kmeans | worst gap |", "|---|---|---|---|"]
     lines += [f"| {s['method']} | {s['below_kmeans']} of {s['cells']} | {s['mean_vs_kmeans_pct']:+.2f} % | "

@@ -71,8 +71,9 @@ def test_each_cell_is_the_solve_it_names(cli, tmp_path):
     # Sampling keeps the greedy plan among its candidates, so the best of 4 is never worse.
     for row in record["rows"]:
         assert row["costs"]["minmax-depot best of 4"] <= row["costs"]["minmax-depot greedy"] + 1e-9
-    (greedy, best) = record["summary"]
-    assert greedy["cells"] == len(instances) and 0 <= greedy["below_kmeans"] <= len(instances)
+    assert [s["method"] for s in record["summary"]] == ["minmax-depot greedy", "minmax-depot best of 4"]
+    for summary in record["summary"]:
+        assert summary["cells"] == len(instances) and 0 <= summary["below_kmeans"] <= len(instances)
     assert "| minmax-depot greedy |" in (tmp_path / "tsplib_depot.md").read_text()
 
 
