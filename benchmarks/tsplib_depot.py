@@ -5,9 +5,10 @@ from a shared depot, measured with `mrta solve` (docs/benchmarks.md).
 For every <name>.tsp in DATA/tsplib (DATA: --data, else $MRTA_DATA, else
 ../shared/data beside the clone) and every K in --robots A:B, solves
 `mrta solve --instance <name>.tsp --robots K --objective max --depot 0
---min-per-robot 0` with `--allocator kmeans` and, for every --agent, greedily
-and as the best of --samples (`--force` passes on to them, for K outside a
-model's range). Each cell is one real instance: where `mrta bench dan` averages
+--min-per-robot 0` with `--allocator kmeans` and, for every --agent, greedily,
+as the best of --samples, and as the best of the same number of candidates
+spread over the unit square's 8 symmetric views (`--augment 8`, --samples / 8
+each, at least 1; `--force` passes on to them, for K outside a model's range). Each cell is one real instance: where `mrta bench dan` averages
 generated ones, this shows how a model fares instance by instance on maps
 nobody drew for it. Writes OUT/tsplib_depot.json and OUT/tsplib_depot.md and
 prints the table; exits 2 on bad input, naming it.
@@ -83,9 +84,12 @@ def main():
     if not instances:
         fail(f"no TSPLIB instances (*.tsp) in {pathlib.Path(args.data, 'tsplib')}: set --data or MRTA_DATA")
 
+    # The same number of candidates as 8 symmetric views of the square (bench dan's "8 views x 8"): the
+    # model is not equivariant, and at few robots the view decides more than the sample does.
+    per_view = max(1, args.samples // 8)
     methods = ["kmeans"]
     for agent in args.agent:
-        methods += [f"{agent} greedy", f"{agent} best of {args.samples}"]
+        methods += [f"{agent} greedy", f"{agent} best of {args.samples}", f"{agent} 8 views x {per_view}"]
     rows = []
     for instance in instances:
         for k in robots:
@@ -95,6 +99,8 @@ def main():
                 costs[f"{agent} greedy"] = cost(args.mrta, instance, k, model)
                 costs[f"{agent} best of {args.samples}"] = cost(args.mrta, instance, k,
                                                                 [*model, "--samples", str(args.samples)])
+                costs[f"{agent} 8 views x {per_view}"] = cost(args.mrta, instance, k,
+                                                              [*model, "--augment", "8", "--samples", str(per_view)])
             rows.append({"instance": instance.stem, "robots": k, "costs": costs})
 
     summary = []

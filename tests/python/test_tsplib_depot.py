@@ -63,15 +63,18 @@ def test_each_cell_is_the_solve_it_names(cli, tmp_path):
     assert [row["instance"] for row in record["rows"]] == [p.stem for p in instances]
     first = record["rows"][0]
     for method, extra in [("kmeans", ["--allocator", "kmeans"]), ("minmax-depot greedy", ["--agent", "minmax-depot"]),
-                          ("minmax-depot best of 4", ["--agent", "minmax-depot", "--samples", "4"])]:
+                          ("minmax-depot best of 4", ["--agent", "minmax-depot", "--samples", "4"]),
+                          ("minmax-depot 8 views x 1", ["--agent", "minmax-depot", "--augment", 8, "--samples", 1])]:
         code, out, err = cli("solve", "--instance", instances[0], "--robots", 3, "--objective", "max", "--depot", 0,
                              "--min-per-robot", 0, "--json", *extra)
         assert code == 0, err
         assert first["costs"][method] == pytest.approx(json.loads(out)["cost"], rel=1e-12), method
-    # Sampling keeps the greedy plan among its candidates, so the best of 4 is never worse.
+    # Sampling keeps the greedy plan among its candidates, and the identity is among the views, so neither is worse.
     for row in record["rows"]:
-        assert row["costs"]["minmax-depot best of 4"] <= row["costs"]["minmax-depot greedy"] + 1e-9
-    assert [s["method"] for s in record["summary"]] == ["minmax-depot greedy", "minmax-depot best of 4"]
+        for better in ("minmax-depot best of 4", "minmax-depot 8 views x 1"):
+            assert row["costs"][better] <= row["costs"]["minmax-depot greedy"] + 1e-9
+    assert [s["method"] for s in record["summary"]] == ["minmax-depot greedy", "minmax-depot best of 4",
+                                                        "minmax-depot 8 views x 1"]
     for summary in record["summary"]:
         assert summary["cells"] == len(instances) and 0 <= summary["below_kmeans"] <= len(instances)
     assert "| minmax-depot greedy |" in (tmp_path / "tsplib_depot.md").read_text()
