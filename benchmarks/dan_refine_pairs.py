@@ -6,7 +6,9 @@ For each cell n x m of DAN's Table 1 and each instance i of its 500 (drawn as
 DAN's test.py draws them: numpy.random.seed(i), the depot np.random.rand(1, 1, 2),
 then np.random.rand(1, n - 1, 2), stored as float32), solves
 `mrta solve --instance FILE --seed i --robots m --objective max --depot 0 --refine BUDGET`
-once with `--allocator kmeans` and once with `--agent AGENT` (greedy), and
+once with `--allocator kmeans` and once with `--agent AGENT` (greedily, or
+from the best of `--samples S` of its samples, sampled before the refine's
+clock starts), and
 reports per cell both means, the paired difference (mean and standard error of
 the per-instance % difference), how many instances each start ends better on,
 and how many plans reach the lower bound 2 · max_x d(depot, x) (no tour that
@@ -53,10 +55,13 @@ def dan_instance(n, i):
     return np.concatenate([depot, targets], axis=1)[0].astype(np.float32)
 
 
-def solve(mrta, path, seed, robots, budget, method, force):
+def solve(mrta, path, seed, robots, budget, method, force, samples=0):
     command = [mrta, "solve", "--instance", path, "--seed", str(seed), "--robots", str(robots), "--objective", "max",
                "--depot", "0", "--refine", budget, "--json"]
-    command += ["--allocator", "kmeans"] if method is None else ["--agent", method] + (["--force"] if force else [])
+    if method is None:
+        command += ["--allocator", "kmeans"]
+    else:
+        command += ["--agent", method] + (["--force"] if force else []) + (["--samples", str(samples)] if samples else [])
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
         return None, done.returncode, done.stderr.strip()
@@ -85,6 +90,7 @@ def main():
     parser.add_argument("--mrta", default="build/mrta")
     parser.add_argument("--agent", default="minmax-depot")
     parser.add_argument("--refine", default="50ms", help="search budget of both rows")
+    parser.add_argument("--samples", type=int, default=0, help="the agent starts from its best of S samples (0: greedy)")
     parser.add_argument("--instances", type=int, default=500, help="the first N of the 500")
     parser.add_argument("--cells", default=",".join(f"{n}x{m}" for n, m in CELLS))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="solves at once (one core each)")
@@ -98,6 +104,8 @@ def main():
         fail(f"--cells {args.cells}: expected n x m cells such as 50x5,200x20")
     if any(cell not in CELLS for cell in cells):
         fail(f"--cells {args.cells}: not all cells of DAN's Table 1 ({known})")
+    if args.samples < 0:
+        fail(f"--samples {args.samples}: expected 0 (greedy) or more")
     if not 1 <= args.instances <= 500:
         fail("--instances must be 1..500")
     if not os.access(args.mrta, os.X_OK):
@@ -116,7 +124,8 @@ def main():
                 bounds.append(2.0 * float(np.max(np.linalg.norm(points[1:].astype(np.float64) - points[0], axis=1))))
             methods = (None, args.agent, None) if args.control else (None, args.agent)
             jobs = [(p, i, method) for i, p in enumerate(paths) for method in methods]
-            results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, args.refine, j[2], force), jobs))
+            results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, args.refine, j[2], force, args.samples),
+                                    jobs))
             for (path, i, method), (cost, code, why) in zip(jobs, results):
                 if cost is None:
                     fail(f"{method or 'kmeans'} on {path} failed (exit {code}): {why}")
@@ -148,10 +157,11 @@ def main():
     record = {"command": " ".join(sys.argv),
               "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
               "machine": platform.processor() or platform.machine(), "refine": args.refine, "agent": args.agent,
-              "rows": rows}
+              "agent_samples": args.samples, "rows": rows}
     with open(os.path.join(args.out, "dan_refine_pairs.json"), "w") as f:
         json.dump(record, f, indent=2)
-    lines = [f"# Learned start against kmeans start, both + refine {args.refine}, DAN's test set", "",
+    start = f"best of {args.samples}" if args.samples else "greedy"
+    lines = [f"# Learned start ({start}) against kmeans start, both + refine {args.refine}, DAN's test set", "",
              f"- command: `{record['command']}`", f"- date: {record['date']}", "",
              f"Each instance solved once from each start, seeded with its index. Difference: mean ± standard error of "
              f"the per-instance (agent − kmeans) / kmeans. At bound: plans of length 2 · max d(depot, x), optimal. "

@@ -4,11 +4,12 @@ Here rather than under tests/benchmarks/ because this is where CTest runs pytest
 (with MRTA_CLI_PATH, the program under test).
 """
 import csv
+import importlib.util
 import json
 
 import pytest
 
-from conftest import run_benchmark_script
+from conftest import MRTA, SOURCE_DIR, run_benchmark_script
 
 
 def run_script(*args):
@@ -20,6 +21,7 @@ def run_script(*args):
     (["--cells", "fifty"], "--cells fifty: expected n x m cells"),
     (["--instances", "0"], "--instances must be 1..500"),
     (["--instances", "501"], "--instances must be 1..500"),
+    (["--samples", "-1"], "--samples -1: expected 0 (greedy) or more"),
 ])
 def test_bad_input_exits_2_naming_it(cli, tmp_path, args, message):
     r = run_script(*args, "--out", tmp_path)
@@ -53,3 +55,32 @@ def test_kmeans_refine_equals_the_bench_row(cli, tmp_path):
     assert row["agent_better"] + row["agent_worse"] <= instances
     assert 0 <= row["kmeans_at_bound"] <= instances
     assert (r.returncode == 0) == row["target_met"]
+
+
+def test_the_sampled_start_is_the_solve_it_names(cli, tmp_path):
+    # --samples S: the agent's row is `mrta solve --agent A --samples S --refine B` on each of DAN's instances. The
+    # search often ends on the same plan from either start, so a wrapper also records what each solve was asked.
+    spec = importlib.util.spec_from_file_location("pairs", SOURCE_DIR / "benchmarks" / "dan_refine_pairs.py")
+    pairs = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pairs)
+    wrapper, calls = tmp_path / "mrta", tmp_path / "calls.txt"
+    wrapper.write_text(f'#!/bin/sh\necho "$*" >> {calls}\nexec {MRTA.resolve()} "$@"\n')
+    wrapper.chmod(0o755)
+    r = run_benchmark_script("dan_refine_pairs.py", "--cells", "50x5", "--instances", 2, "--refine", "2",
+                             "--agent", "minmax-depot", "--samples", 4, "--out", tmp_path / "pairs", mrta=wrapper)
+    assert r.returncode in (0, 1), r.stderr
+    solves = [line for line in calls.read_text().splitlines() if "--instance" in line and "probe.csv" not in line]
+    assert len(solves) == 4
+    assert all(("--samples 4" in line) == ("--agent minmax-depot" in line) for line in solves)
+    record = json.loads((tmp_path / "pairs" / "dan_refine_pairs.json").read_text())
+    assert record["agent_samples"] == 4
+    costs = []
+    for i in range(2):
+        path = tmp_path / f"{i}.csv"
+        pairs.np.savetxt(path, pairs.dan_instance(50, i).astype(pairs.np.float64), delimiter=",", fmt="%.17g")
+        code, out, err = cli("solve", "--instance", path, "--seed", i, "--robots", 5, "--objective", "max", "--depot", 0,
+                             "--refine", 2, "--json", "--agent", "minmax-depot", "--samples", 4)
+        assert code == 0, err
+        costs.append(json.loads(out)["cost"])
+    assert record["rows"][0]["agent_refine"] == pytest.approx(sum(costs) / 2, rel=1e-12)
+    assert "# Learned start (best of 4)" in (tmp_path / "pairs" / "dan_refine_pairs.md").read_text()
