@@ -71,6 +71,9 @@ constexpr OptionSpec fleet_options[] = {
      "1: the robots' keys minus their mean, so a waypoint's K logits sum to 0 before the clip and cannot saturate "
      "together; 0: raw keys (checkpoints and runs from before the option)",
      "0"},
+    {"key_init", "xavier",
+     "xavier, or small: the keys' Xavier weights times 0.1 (as with seeds), so a fresh agent's u starts near 0 "
+     "instead of at the clip's shoulder, where uncentred keys saturate together"},
     {"seeds", "none",
      "none (robots apart by their circle code), kmeans or single-link (robot tokens get the parts of that "
      "clustering, logits a gated prior towards it): for free or shared depots"},
@@ -107,10 +110,17 @@ int checked_dim(const AgentOptions& options) {
 // (at β = 1, −7.6, the samples of an instance were nearly all the same plan
 // and the gradient vanished).
 constexpr double kInitialPriorWeight = 0.5;
-constexpr double kSeededKeyScale = 0.1;
+constexpr double kSmallKeyScale = 0.1;
 
 double softplus(double z) { return z > 30 ? z : std::log1p(std::exp(z)); }
 double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+
+const std::string& key_init(const AgentOptions& options) {
+  const std::string& init = options.at("key_init");
+  if (init != "xavier" && init != "small")
+    throw Error("agent 'fleet': option key_init='" + init + "': expected xavier or small");
+  return init;
+}
 
 std::optional<SeedMethod> seed_method(const AgentOptions& options) {
   const std::string& seeds = options.at("seeds");
@@ -150,7 +160,9 @@ class FleetAgent final : public Agent {
     for (int l = 0; l < robot_layers; ++l) robots_.emplace_back(dim, heads, ff, rng);
     query_.init_xavier(rng);
     key_.init_xavier(rng);
-    if (seeded_) key_.weight *= kSeededKeyScale;  // the seeds' prior, not chance, decides a fresh agent's allocation
+    // With seeds, the seeds' prior, not chance, decides a fresh agent's allocation; small keys also keep an
+    // uncentred agent's logits off the clip's shoulder (u ~ N(0, 1) puts clip·tanh(u) at ±7.6 alike for all K).
+    if (seeded_ || key_init(options) == "small") key_.weight *= kSmallKeyScale;
     stream_.resize(encoder_.size() + 1);
     robot_stream_.resize(robots_.size() + 1);
 

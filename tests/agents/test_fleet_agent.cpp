@@ -117,6 +117,34 @@ TEST(FleetAgent, CentredKeysLeaveNoShiftCommonToAWaypointsLogits) {
   }
 }
 
+// key_init=small: the same draws, the keys' weights a tenth, so with raw keys
+// and no clip every score is a tenth of the Xavier agent's (the keys' bias
+// starts at 0): a fresh uncentred agent's logits start near 0, where the clip's
+// gradient is 1, not at clip·tanh(N(0, 1)), where they saturate together.
+TEST(FleetAgent, SmallKeyInitScalesAFreshAgentsScoresByATenth) {
+  AgentOptions options = {{"clip", "0"}, {"centre", "0"}};
+  const auto xavier = make_agent("fleet", {}, options, 21);
+  options["key_init"] = "small";
+  const auto small = make_agent("fleet", {}, options, 21);
+  Pcg64 rng(22);
+  const auto in = test::random_input(*xavier, 2, 9, 4, rng);
+  const RowMatrix wide = xavier->forward(in.obs, in.robots).data;
+  const RowMatrix narrow = small->forward(in.obs, in.robots).data;
+  ASSERT_GT(wide.cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LT((narrow - 0.1 * wide).cwiseAbs().maxCoeff(), 1e-12 * wide.cwiseAbs().maxCoeff());
+  // Only the keys differ.
+  const auto before = xavier->parameters(), after = small->parameters();
+  ASSERT_EQ(before.size(), after.size());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const ParamRef& a = before[i];
+    const ParamRef& b = after[i];
+    if (a.name == "key.weight")
+      EXPECT_LT((*b.value - 0.1 * *a.value).cwiseAbs().maxCoeff(), 1e-15) << a.name;
+    else
+      EXPECT_EQ(*a.value, *b.value) << a.name;
+  }
+}
+
 TEST(FleetAgent, SeedsHaveCheckedGradientsForAnyK) {
   auto options = test::small_options("fleet");
   options["seeds"] = "kmeans";
@@ -184,6 +212,8 @@ TEST(FleetAgent, BadOptionsAreErrorsNamingThem) {
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"harmonics", "0"}}); }).find("harmonics"), std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"clip", "-1"}}); }).find("clip"), std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"centre", "2"}}); }).find("centre"), std::string::npos);
+  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"key_init", "big"}}); }).find("key_init='big': expected xavier or small"),
+            std::string::npos);
 }
 
 }  // namespace mrta

@@ -37,7 +37,10 @@ TEST(CategoricalPolicy, ProbabilitiesAreSoftmaxRowsEvenForHugeLogits) {
   EXPECT_TRUE(p.allFinite());
   for (Eigen::Index r = 0; r < p.rows(); ++r) EXPECT_NEAR(p.row(r).sum(), 1.0, 1e-12);
   EXPECT_NEAR(p(0, 0), 1.0, 1e-12);
-  const double expected = std::exp(logits.data(1, 2)) / logits.data.row(1).array().exp().sum();
+  // Summed one by one: Eigen's vectorised exp of a row trips a false -Wuninitialized in GCC 12's AVX-512 intrinsics.
+  double total = 0.0;
+  for (Eigen::Index k = 0; k < logits.data.cols(); ++k) total += std::exp(logits.data(1, k));
+  const double expected = std::exp(logits.data(1, 2)) / total;
   EXPECT_NEAR(p(1, 2), expected, 1e-12);
 }
 
