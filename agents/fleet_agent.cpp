@@ -25,7 +25,8 @@
 // steps of fixed size let it drift; once it is a few units, clip·tanh
 // saturates all K logits alike: the policy is uniform and its gradient 0 for
 // good (an uncentred run from scratch on N up to 200, seed 1, did that within
-// 100 steps). With the keys centred, Σ_k u(n, k) = 0 and no such shift exists;
+// 100 steps: its Xavier keys started the shift at 6 of the clip's 10 (rms), option
+// key_init=small at 0.3). With the keys centred, Σ_k u(n, k) = 0 and no such shift exists;
 // centred retrains of the shipped curriculum came out 1.1 and 0.5 % weaker
 // in two seeds (docs/agents.md), so the uncentred keys stay an option, and
 // the trainer warns when a run freezes (learners/frozen_run.hpp).
@@ -160,8 +161,9 @@ class FleetAgent final : public Agent {
     for (int l = 0; l < robot_layers; ++l) robots_.emplace_back(dim, heads, ff, rng);
     query_.init_xavier(rng);
     key_.init_xavier(rng);
-    // With seeds, the seeds' prior, not chance, decides a fresh agent's allocation; small keys also keep an
-    // uncentred agent's logits off the clip's shoulder (u ~ N(0, 1) puts clip·tanh(u) at ±7.6 alike for all K).
+    // With seeds, the seeds' prior, not chance, decides a fresh agent's allocation. Without, Xavier keys give
+    // scores u of order 1 that a waypoint's K robots mostly share (their tokens differ only in the code), so
+    // uncentred logits start several units off 0 together, near the clip's flat part; small keys start them at 0.
     if (seeded_ || key_init(options) == "small") key_.weight *= kSmallKeyScale;
     stream_.resize(encoder_.size() + 1);
     robot_stream_.resize(robots_.size() + 1);

@@ -26,7 +26,8 @@ std::optional<std::string> frozen_run_warning(const std::vector<MetricsRow>& row
       last.step, uniform, std::min<std::size_t>(rows.size(), frozen_run_window), last.entropy,
       std::log(static_cast<double>(last.robots)), last.robots, last.grad_norm);
   if (causes.uncentred_fleet)
-    message += " (or with fleet's option centre=1, which keeps its logits from saturating together)";
+    message += std::string(" (or with fleet's option centre=1, which keeps its logits from saturating together") +
+               (causes.small_keys ? ")" : ", or key_init=small, which starts them unsaturated)");
   if (causes.entropy_bonus > 0)
     message += fmt::format("; or the entropy bonus (--entropy {:g}) outweighs the reward: lower it",
                            causes.entropy_bonus);

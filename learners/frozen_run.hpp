@@ -6,8 +6,9 @@
 // learning run's are about 3, and would have trained on for an hour at the
 // uniform policy's cost. A policy held uniform for another reason (an
 // --entropy bonus that outweighs the reward) is not learning either. A policy
-// that merely starts near uniform and learns leaves the band within a few
-// steps. The trainer warns once per session (a resumed run is told again).
+// that merely starts near uniform and learns stays below the band: fleet with
+// key_init=small sat at 0.999 · log K for 300 steps on that run, then learned,
+// and was not warned. The trainer warns once per session (a resumed run is told again).
 #pragma once
 
 #include <optional>
@@ -35,6 +36,7 @@ int uniform_steps_in_window(const std::vector<MetricsRow>& rows);
 struct FrozenRunCauses {
   double entropy_bonus = 0.0;    // the run's β (--entropy); named when > 0
   bool uncentred_fleet = false;  // fleet with centre=0, whose logits can saturate together
+  bool small_keys = false;       // ... already started with key_init=small: that advice is moot
 };
 
 // The warning for the run whose rows these are, if it is frozen by the rule above; else nothing.

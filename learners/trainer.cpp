@@ -702,9 +702,12 @@ void Trainer::run(const fs::path& dir, bool resume, Progress* progress) {
     write_file_atomically(dir / "curve.svg", plots::training_curve_svg(training_curve(metrics_, curve_title(def_))));
   };
   // What a warning about a run stuck at the uniform policy may name as its causes.
-  const auto centre = def_.agent_options.find("centre");
-  const FrozenRunCauses frozen_causes{
-      def_.entropy, def_.agent == "fleet" && centre != def_.agent_options.end() && centre->second == "0"};
+  auto option_is = [&](const char* key, const char* value) {
+    const auto it = def_.agent_options.find(key);
+    return it != def_.agent_options.end() && it->second == value;
+  };
+  const FrozenRunCauses frozen_causes{def_.entropy, def_.agent == "fleet" && option_is("centre", "0"),
+                                      option_is("key_init", "small")};
   bool told_frozen = false;  // once per session: a resumed run that is still frozen is told again
   while (step_ < def_.steps) {
     MetricsRow row = train_step();

@@ -77,6 +77,10 @@ TEST(FrozenRun, NamesOnlyTheCausesThatApply) {
   const auto named = frozen_run_warning(rows, {.entropy_bonus = 0.5, .uncentred_fleet = true});
   EXPECT_NE(named->find("the entropy bonus (--entropy 0.5) outweighs the reward"), std::string::npos) << *named;
   EXPECT_NE(named->find("fleet's option centre=1"), std::string::npos) << *named;
+  EXPECT_NE(named->find("key_init=small"), std::string::npos) << *named;
+  const auto small = frozen_run_warning(rows, {.uncentred_fleet = true, .small_keys = true});
+  EXPECT_NE(small->find("fleet's option centre=1"), std::string::npos) << *small;
+  EXPECT_EQ(small->find("key_init"), std::string::npos) << *small;
 }
 
 }  // namespace mrta

@@ -421,6 +421,7 @@ TEST(Trainer, AFrozenUncentredFleetRunIsOfferedCentring) {
   EXPECT_LT(trainer.metrics().back().grad_norm, 1e-3);
   ASSERT_EQ(trainer.warnings().size(), 1u);
   EXPECT_NE(trainer.warnings()[0].find("fleet's option centre=1"), std::string::npos) << trainer.warnings()[0];
+  EXPECT_NE(trainer.warnings()[0].find("key_init=small"), std::string::npos) << trainer.warnings()[0];
   EXPECT_EQ(trainer.warnings()[0].find("--entropy"), std::string::npos) << trainer.warnings()[0];
   std::filesystem::remove_all(dir);
 }
