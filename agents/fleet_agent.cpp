@@ -29,7 +29,9 @@
 // key_init=small at 0.3). With the keys centred, Σ_k u(n, k) = 0 and no such shift exists;
 // centred retrains of the shipped curriculum came out 1.1 and 0.5 % weaker
 // in two seeds (docs/agents.md), so the uncentred keys stay an option, and
-// the trainer warns when a run freezes (learners/frozen_run.hpp).
+// the trainer warns when a run freezes (learners/frozen_run.hpp); with
+// key_init=small the uncentred curriculum trained as well as with Xavier keys
+// in two seeds, and the run that froze learned.
 // Robots with their own docks are told apart by their tokens; where they are
 // interchangeable (free or shared depots) only the code tells them apart. The
 // code spreads K robots evenly round a circle, whatever K is: a learned table

@@ -8,7 +8,8 @@ For every <name>.tsp in DATA/tsplib (DATA: --data, else $MRTA_DATA, else
 --min-per-robot 0` with `--allocator kmeans` and, for every --agent, greedily,
 as the best of --samples, and as the best of the same number of candidates
 spread over the unit square's 8 symmetric views (`--augment 8`, --samples / 8
-each, at least 1; `--force` passes on to them, for K outside a model's range). Each cell is one real instance: where `mrta bench dan` averages
+each, at least 1; `--force` passes on to them, for K outside a model's
+range). Each cell is one real instance: where `mrta bench dan` averages
 generated ones, this shows how a model fares instance by instance on maps
 nobody drew for it. Writes OUT/tsplib_depot.json and OUT/tsplib_depot.md and
 prints the table; exits 2 on bad input, naming it.
