@@ -166,7 +166,8 @@ class FleetAgent final : public Agent {
     // With seeds, the seeds' prior, not chance, decides a fresh agent's allocation. Without, Xavier keys give
     // scores u of order 1 that a waypoint's K robots mostly share (their tokens differ only in the code), so
     // uncentred logits start several units off 0 together, near the clip's flat part; small keys start them at 0.
-    if (seeded_ || key_init(options) == "small") key_.weight *= kSmallKeyScale;
+    const bool small_keys = key_init(options) == "small";  // checked with seeds too, where it changes nothing
+    if (seeded_ || small_keys) key_.weight *= kSmallKeyScale;
     stream_.resize(encoder_.size() + 1);
     robot_stream_.resize(robots_.size() + 1);
 

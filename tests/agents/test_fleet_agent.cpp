@@ -212,8 +212,10 @@ TEST(FleetAgent, BadOptionsAreErrorsNamingThem) {
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"harmonics", "0"}}); }).find("harmonics"), std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"clip", "-1"}}); }).find("clip"), std::string::npos);
   EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"centre", "2"}}); }).find("centre"), std::string::npos);
-  EXPECT_NE(test::error_of([] { make_agent("fleet", {}, {{"key_init", "big"}}); }).find("key_init='big': expected xavier or small"),
-            std::string::npos);
+  for (const char* seeds : {"none", "kmeans"}) {  // with seeds the keys start small anyway: still no silent typo
+    const std::string error = test::error_of([&] { make_agent("fleet", {}, {{"key_init", "big"}, {"seeds", seeds}}); });
+    EXPECT_NE(error.find("key_init='big': expected xavier or small"), std::string::npos) << seeds << ": " << error;
+  }
 }
 
 }  // namespace mrta
