@@ -1,4 +1,4 @@
-// `mrta bench paper|generalisation|minmax|classic|dan [--repetitions R] [--instances N] [--cells NxM,...]
+// `mrta bench paper|generalisation|minmax|classic|dan|shift [--repetitions R] [--instances N] [--cells NxM,...]
 //   [--tsplib DIR] [--agent SPEC]... [--no-shipped] [--force] [--quick] [--refine BUDGET]
 //   [--search-budget BUDGET] [--search-runs N] [--threads T] [--out DIR] [--quiet]`
 // Prints the suite's Markdown table and writes DIR/<suite>.csv, DIR/<suite>.md
@@ -112,7 +112,7 @@ std::pair<int, int> parse_dan_cell(const std::string& text) {
 void add_bench(CLI::App& app, distributed::Communicator& job) {
   auto args = std::make_shared<BenchArgs>();
   auto* cmd = app.add_subcommand("bench", "Run a benchmark suite and write its table (Markdown, CSV)");
-  cmd->add_option("suite", args->suite, "paper, generalisation, minmax, classic or dan")->required();
+  cmd->add_option("suite", args->suite, "paper, generalisation, minmax, classic, dan or shift")->required();
   cmd->add_option("--repetitions", args->repetitions,
                   "Seeds per baseline and policy samples per agent (0: the suite's default, 65 or 20; not for dan)")
       ->capture_default_str();
@@ -127,7 +127,7 @@ void add_bench(CLI::App& app, distributed::Communicator& job) {
                 "Also run agents on cells their training record rules out (rows marked [outside training])");
   cmd->add_flag("--quick", args->quick,
                 "One or two cells (dan: every cell, 2 instances), 2 repetitions, tiny budgets: a smoke test");
-  cmd->add_option("--refine", args->refine, "Search budget of each +refine row: rounds or time (default 20; dan 50ms)");
+  cmd->add_option("--refine", args->refine, "Search budget of each +refine row: rounds or time (default 20; dan and shift 50ms)");
   cmd->add_option("--search-budget", args->search_budget, "Budget of each run of the search reference")
       ->capture_default_str();
   cmd->add_option("--search-runs", args->search_runs, "Seeded runs of the search reference per cell; the best counts")

@@ -8,6 +8,7 @@
 #include "benchmarks/suite/bench_runner.hpp"
 #include "benchmarks/suite/dan_test_set.hpp"
 #include "benchmarks/suite/published.hpp"
+#include "benchmarks/suite/shift_families.hpp"
 #include "env/error.hpp"
 #include "env/generators.hpp"
 #include "env/loaders.hpp"
@@ -28,6 +29,7 @@ struct CellPlan {
   bool single_thread = false;         // timing rows: one allocate-and-plan at a time
   std::string reference_name;
   std::optional<double> reference_cost;
+  std::string reference_row;          // else: the mean of this measured row is the reference
   std::vector<Published> published;   // quoted rows after the measured ones
   std::optional<double> published_seconds;  // Table II: the paper's time for this cell
 };
@@ -250,6 +252,26 @@ std::vector<CellPlan> classic_plans(const SuiteDef& def) {
 const std::vector<std::pair<int, int>> dan_cells = {{50, 5}, {50, 10}, {100, 5}, {100, 10}, {200, 10}, {200, 20}};
 constexpr int dan_samples = 64;  // DAN's "s.64": the best of 64 sampled solutions
 
+// Each agent fitting the cell (a min-max depot model) greedy, best of 64, best
+// of 8 samples in each of the unit square's 8 symmetric views (POMO's
+// augmentation: the same 64 plans), and greedy +refine.
+void add_min_max_agent_rows(const SuiteDef& def, CellPlan& plan) {
+  for (const auto& pick : agents_for(def, plan.cell.problem, plan.cell.waypoints, {})) {
+    const std::string& label = pick.label;
+    plan.methods.push_back(agent_method(label + " (greedy)", pick, false));
+    Method best = agent_method(fmt::format("{} (best of {})", label, dan_samples), pick, false);
+    best.samples = dan_samples;
+    plan.methods.push_back(best);
+    Method views = agent_method(fmt::format("{} (8 views x {})", label, dan_samples / 8), pick, false);
+    views.samples = dan_samples / 8;
+    views.augment = 8;
+    plan.methods.push_back(views);
+    Method refined = agent_method(label + " (greedy)+refine", pick, false);
+    refined.refine = def.refine;
+    plan.methods.push_back(refined);
+  }
+}
+
 // Per cell every baseline alone and +refine, then each fitting agent greedy,
 // best of 64, best of 8 samples in each of 8 views, and greedy +refine; the reference is the best published learned
 // result (DAN s.64 or Hu et al. 2020), the bar the issue sets for a model.
@@ -275,21 +297,7 @@ std::vector<CellPlan> dan_plans(const SuiteDef& def) {
     CellPlan plan;
     plan.cell = dan_cell(n, problem_of(m, Objective::max, true));
     plan.methods = methods_for(def, {}, true);
-    for (const auto& pick : agents_for(def, plan.cell.problem, n, {})) {
-      const std::string& label = pick.label;
-      plan.methods.push_back(agent_method(label + " (greedy)", pick, false));
-      Method best = agent_method(fmt::format("{} (best of {})", label, dan_samples), pick, false);
-      best.samples = dan_samples;
-      plan.methods.push_back(best);
-      // The same 64 plans as 8 samples in each of the unit square's 8 symmetric views (POMO's augmentation).
-      Method views = agent_method(fmt::format("{} (8 views x {})", label, dan_samples / 8), pick, false);
-      views.samples = dan_samples / 8;
-      views.augment = 8;
-      plan.methods.push_back(views);
-      Method refined = agent_method(label + " (greedy)+refine", pick, false);
-      refined.refine = def.refine;
-      plan.methods.push_back(refined);
-    }
+    add_min_max_agent_rows(def, plan);
     plan.repetitions = instances;
     plan.published = dan_published(n, m);
     for (const Published& quoted : plan.published)
@@ -298,6 +306,46 @@ std::vector<CellPlan> dan_plans(const SuiteDef& def) {
     plan.reference_name = "best published learned";
     plans.push_back(std::move(plan));
   }
+  return plans;
+}
+
+// N of every shift cell, counting the depot: inside the shipped min-max model's 20..200.
+constexpr int shift_waypoints = 100;
+
+// Repetition r of a shift cell is instance r of its family.
+Cell shift_cell(const std::string& family, ProblemDef problem) {
+  Cell cell;
+  cell.suite = "shift";
+  cell.name = fmt::format("{} N={}", family, shift_waypoints);
+  cell.waypoints = shift_waypoints;
+  cell.instance = [family](int r) { return shift_instance(family, shift_waypoints, static_cast<std::uint64_t>(r)); };
+  cell.fixed = false;
+  cell.problem = problem;
+  return cell;
+}
+
+// Every family x K = 2, 5, 10, min-max from the depot: kmeans alone and
+// +refine, then the min-max models' rows; the reference is kmeans' mean, the
+// bar a learned agent must clear on whatever instances a user brings.
+std::vector<CellPlan> shift_plans(const SuiteDef& def) {
+  const std::vector<std::string> families =
+      def.quick ? std::vector<std::string>{"uniform", "ring"} : shift_family_names();
+  const std::vector<int> fleet = def.quick ? std::vector<int>{5} : std::vector<int>{2, 5, 10};
+  std::vector<CellPlan> plans;
+  for (const auto& family : families)
+    for (int k : fleet) {
+      CellPlan plan;
+      plan.cell = shift_cell(family, problem_of(k, Objective::max, true));
+      Method kmeans = allocator_method("kmeans", "kmeans");
+      Method refined = allocator_method("kmeans+refine", "kmeans");
+      refined.refine = def.refine;
+      plan.methods = {kmeans, refined};
+      add_min_max_agent_rows(def, plan);
+      plan.repetitions = repetitions_or(def, 20);
+      plan.reference_name = "kmeans";
+      plan.reference_row = "kmeans";
+      plans.push_back(std::move(plan));
+    }
   return plans;
 }
 
@@ -310,6 +358,7 @@ std::vector<CellPlan> plans_of(const std::string& name, const SuiteDef& def) {
   if (name == "generalisation") return generalisation_plans(def);
   if (name == "minmax") return minmax_plans(def);
   if (name == "classic") return classic_plans(def);
+  if (name == "shift") return shift_plans(def);
   std::string known;
   for (const auto& s : suite_names) known += (known.empty() ? "" : ", ") + s;
   throw Error("bench: unknown suite '" + name + "' (known: " + known + ")");
@@ -317,9 +366,15 @@ std::vector<CellPlan> plans_of(const std::string& name, const SuiteDef& def) {
 
 }  // namespace
 
-std::string default_refine(const std::string& suite) { return suite == "dan" ? "50ms" : "20"; }
+std::string default_refine(const std::string& suite) { return suite == "dan" || suite == "shift" ? "50ms" : "20"; }
 
 std::string suite_notes(const std::string& suite) {
+  if (suite == "shift")
+    return "Instance families a fleet's user brings (benchmarks/suite/shift_families.hpp): uniform and clustered "
+           "are drawn as the min-max models were trained, the others are shapes no model saw. N = 100 counts the "
+           "depot, waypoint 0; min-max (makespan), closed tours, real distances in the unit square. Repetition r "
+           "is the family's instance r, seeded with r. `search` runs once per instance; \"vs search\" is the gap "
+           "to its mean. Reference: kmeans' mean in the same cell.";
   if (suite != "dan") return "";
   return "DAN's test set, reproduced bit for bit (NumPy's legacy seeding, float32 coordinates): each row is "
          "the mean over the first `repetitions` of its 500 instances, each solved once with its index as the seed. "
@@ -364,10 +419,13 @@ std::vector<BenchRow> run_suite(const std::string& name, const SuiteDef& def, bo
       paper.mean_seconds = *plan.published_seconds;
       rows.push_back(paper);
     }
+    std::optional<double> reference_cost = plan.reference_cost;
+    for (std::size_t i = first; i < rows.size(); ++i)
+      if (!plan.reference_row.empty() && rows[i].method == plan.reference_row) reference_cost = rows[i].mean_cost;
     for (std::size_t i = first; i < rows.size(); ++i) {
       rows[i].search_best = search_best;
       rows[i].reference_name = plan.reference_name;
-      rows[i].reference_cost = plan.reference_cost;
+      rows[i].reference_cost = reference_cost;
     }
   }
   progress.finish(std::to_string(rows.size()) + " rows");

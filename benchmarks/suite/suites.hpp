@@ -17,7 +17,11 @@
 //                  min-max depot models and --agent specs of the cell's K greedy, best of
 //                  64 samples and greedy +refine; DAN Table 1's rows. A repetition is one
 //                  test instance (seeded with its index), so the suite takes --instances.
-// --quick keeps one or two cells per suite (dan: every cell, 2 instances), two
+//   shift          min-max from a shared depot on the instance families of
+//                  benchmarks/suite/shift_families.hpp (N = 100) x K = 2, 5, 10: kmeans alone and
+//                  +refine, the min-max depot models as in dan, and search; each row's reference
+//                  is kmeans' mean in its cell.
+// --quick keeps one or two cells per suite (dan: every cell, 2 instances; shift: uniform and ring, K = 5), two
 // repetitions and tiny search budgets: a smoke test of the whole path in seconds, not a result.
 #pragma once
 
@@ -33,7 +37,7 @@
 namespace mrta::bench {
 
 struct SuiteDef {
-  int repetitions = 0;                 // 0: the suite's default (paper, minmax, classic 65; generalisation 20);
+  int repetitions = 0;                 // 0: the suite's default (paper, minmax, classic 65; generalisation, shift 20);
                                        // dan: must stay 0
   int instances = 0;                   // dan only: the first N of DAN's 500 test instances (0: all)
   std::vector<std::pair<int, int>> cells;  // dan only: the (n, m) cells of Table 1 to run (empty: all six)
@@ -48,10 +52,10 @@ struct SuiteDef {
   int threads = 0;                     // 0: all cores
 };
 
-inline const std::vector<std::string> suite_names = {"paper", "generalisation", "minmax", "classic", "dan"};
+inline const std::vector<std::string> suite_names = {"paper", "generalisation", "minmax", "classic", "dan", "shift"};
 
 // The +refine budget a suite uses unless told otherwise: "20" rounds, or for
-// dan "50ms", the time budget the issue compares learned solvers at.
+// dan and shift "50ms", the time budget learned solvers are compared at.
 std::string default_refine(const std::string& suite);
 
 // What a suite's table leaves out or counts differently, for the head of its

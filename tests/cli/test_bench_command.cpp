@@ -161,6 +161,48 @@ TEST(BenchCommand, DanQuickHasEveryCellMethodAgentAndPublishedRow) {
   std::filesystem::remove_all(dir);
 }
 
+// The shift suite needs no data files: its families are generated. In quick
+// mode two families at K = 5, each with kmeans alone and refined, search, and
+// the shipped min-max model's four rows, every row measured against kmeans' mean.
+TEST(BenchCommand, ShiftQuickMeasuresTheMinMaxModelAgainstKmeansOnEachFamily) {
+  const auto out = test::scratch_dir("bench-shift");
+  const auto r = test::run_cli("bench shift --quick --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = read(out / "shift.csv"), md = read(out / "shift.md");
+  std::map<std::string, double> kmeans_cost;
+  for (const std::string instance : {"uniform N=100", "ring N=100"}) {
+    // The rows of this instance only: both families share N and K.
+    std::stringstream lines(csv);
+    std::string line, kept;
+    std::getline(lines, kept);
+    kept += "\n";
+    while (std::getline(lines, line))
+      if (line.find("," + instance + ",") != std::string::npos) kept += line + "\n";
+    const auto rows = bench_rows(kept);
+    ASSERT_EQ(rows.size(), 7u) << instance << ":\n" << csv;
+    for (const std::string method : {"search", "kmeans", "kmeans+refine", "minmax-depot (greedy)",
+                                     "minmax-depot (best of 64)", "minmax-depot (8 views x 8)",
+                                     "minmax-depot (greedy)+refine"}) {
+      const auto it = rows.find({100, 5, method});
+      ASSERT_NE(it, rows.end()) << instance << " " << method << " missing:\n" << csv;
+      const CsvRow& row = it->second;
+      EXPECT_EQ(row.at("objective"), "max");
+      EXPECT_EQ(row.at("depot"), "0");
+      EXPECT_EQ(row.at("repetitions"), "2") << method;
+      EXPECT_EQ(row.at("reference_name"), "kmeans");
+      EXPECT_EQ(row.at("reference_cost"), rows.at({100, 5, "kmeans"}).at("mean_cost")) << method;
+      EXPECT_FALSE(row.at("gap_to_search_pct").empty()) << method;
+    }
+    EXPECT_EQ(rows.at({100, 5, "kmeans"}).at("gap_to_reference_pct"), "0.000");
+    kmeans_cost[instance] = std::stod(rows.at({100, 5, "kmeans"}).at("mean_cost"));
+  }
+  EXPECT_NE(kmeans_cost["uniform N=100"], kmeans_cost["ring N=100"]);  // two families, two sets of instances
+  EXPECT_NE(md.find("- command: `mrta bench shift --repetitions 0 --refine 50ms "), std::string::npos) << md;
+  EXPECT_NE(md.find("Reference: kmeans' mean in the same cell."), std::string::npos) << md;
+  EXPECT_EQ(read(out / "shift.svg").rfind("<svg", 0), 0u);
+  std::filesystem::remove_all(out);
+}
+
 // --cells runs only the cells named; --force adds an agent outside its
 // training record (a K=5 model on K=10 cannot run: its K is fixed; an any-K
 // model trained for K 2..3 can), its rows marked.
