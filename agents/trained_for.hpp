@@ -22,7 +22,7 @@ struct TrainedFor {
   int min_per_robot = 1;
   int robots_min = 3, robots_max = 3;        // K drawn per step from this range
   int waypoints_min = 50, waypoints_max = 50;  // N drawn per step from this range
-  std::string distribution = "uniform";      // uniform, clustered, mixed, or map:<scenario name>
+  std::string distribution = "uniform";      // uniform, clustered, mixed, apart, varied, or map:<scenario name>
 
   bool operator==(const TrainedFor&) const = default;
 };

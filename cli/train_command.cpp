@@ -1,7 +1,7 @@
 // `mrta train --agent NAME [--init-from SPEC] [--agent-option k=v ...] --waypoints N|MIN:MAX --robots K|MIN:MAX --steps S
 //   --batch 32 --lr --lr-schedule constant|cosine --lambda --entropy --baseline batch|instance
 //   [--samples-per-instance S] [--scale-advantage] --objective sum|max --min-per-robot --open
-//   --depot none|first --starts none|random --distribution uniform|clustered|mixed --seed --out DIR [--resume]
+//   --depot none|first --starts none|random --distribution uniform|clustered|mixed|apart|varied --seed --out DIR [--resume]
 //   [--scenario FILE [--distance euclidean|grid] [--site-spacing M] [--grid-resolution M] [--from-starts]]
 //   [--config FILE]`
 // A run folder records its flags as config.toml, which --config reads back.
@@ -217,7 +217,9 @@ void add_train(CLI::App& app, distributed::Communicator& job) {
   cmd->add_option("--starts", args->starts, "none, or random: K docks uniform per instance, tours leave from and return to them")
       ->capture_default_str();
   cmd->add_option("--distribution", args->distribution,
-                  "Instances for training and validation: uniform, clustered (2-8 Gaussian blobs) or mixed (half each)")
+                  "Instances for training and validation: uniform, clustered (2-8 Gaussian blobs), mixed (half each), "
+                  "apart (clustered, waypoint 0 uniform: a depot apart from the blobs) or varied (a third each of "
+                  "uniform, clustered and apart)")
       ->capture_default_str();
   cmd->add_option("--planner", d.planner, "TSP planner of the environment")->capture_default_str();
   cmd->add_option("--kappa", d.kappa, "κ of the κ-NN graph behind Rc")->capture_default_str();

@@ -70,7 +70,9 @@ Distribution parse_distribution(std::string_view name) {
   if (name == "uniform") return Distribution::uniform;
   if (name == "clustered") return Distribution::clustered;
   if (name == "mixed") return Distribution::mixed;
-  throw Error("unknown distribution '" + std::string(name) + "' (known: uniform, clustered, mixed)");
+  if (name == "apart") return Distribution::apart;
+  if (name == "varied") return Distribution::varied;
+  throw Error("unknown distribution '" + std::string(name) + "' (known: uniform, clustered, mixed, apart, varied)");
 }
 
 std::string_view to_string(Distribution distribution) {
@@ -78,17 +80,29 @@ std::string_view to_string(Distribution distribution) {
     case Distribution::uniform: return "uniform";
     case Distribution::clustered: return "clustered";
     case Distribution::mixed: return "mixed";
+    case Distribution::apart: return "apart";
+    case Distribution::varied: return "varied";
   }
   return "uniform";
 }
 
 Points draw_points(Distribution distribution, int n, Pcg64& rng, Distribution* drawn) {
   if (distribution == Distribution::mixed) distribution = rng.uniform() < 0.5 ? Distribution::clustered : Distribution::uniform;
+  if (distribution == Distribution::varied) {
+    constexpr Distribution sides[] = {Distribution::uniform, Distribution::clustered, Distribution::apart};
+    distribution = sides[rng.below(3)];
+  }
   if (drawn) *drawn = distribution;
   if (distribution == Distribution::uniform) return uniform_points(n, rng);
   // 2..8 blobs: from two tight groups to nearly uniform coverage.
   const int clusters = 2 + static_cast<int>(rng.below(7));
-  return clustered_points(n, rng, {clusters, ClusteredDef{}.spread});
+  Points points = clustered_points(n, rng, {clusters, ClusteredDef{}.spread});
+  if (distribution == Distribution::apart && n > 0) {
+    // Drawn after the blobs, so the blobs are the clustered draw's own.
+    points(0, 0) = rng.uniform();
+    points(0, 1) = rng.uniform();
+  }
+  return points;
 }
 
 }  // namespace mrta

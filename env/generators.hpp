@@ -36,13 +36,17 @@ enum class Distribution {
   uniform,    // uniform_points
   clustered,  // clustered_points with 2..8 blobs (one Pcg64::below(7) draw first) of spread 0.05
   mixed,      // one rng.uniform() per instance: below 0.5 clustered, else uniform
+  apart,      // clustered, then waypoint 0 drawn again uniform on the square (x, y): with
+              // `--depot first` a depot apart from the blobs, as a delivery fleet's often is
+  varied,     // one Pcg64::below(3) per instance: 0 uniform, 1 clustered, 2 apart
 };
-Distribution parse_distribution(std::string_view name);  // "uniform" | "clustered" | "mixed"; else mrta::Error
+// "uniform" | "clustered" | "mixed" | "apart" | "varied"; else mrta::Error
+Distribution parse_distribution(std::string_view name);
 std::string_view to_string(Distribution distribution);
 
 // n waypoints of one instance drawn from `distribution` on `rng`'s stream.
 // For uniform, exactly uniform_points(n, rng). `drawn` (if given) receives what
-// was drawn: uniform or clustered, the coin's side for mixed.
+// was drawn: uniform, clustered or apart, the side mixed's or varied's draw chose.
 Points draw_points(Distribution distribution, int n, Pcg64& rng, Distribution* drawn = nullptr);
 
 }  // namespace mrta

@@ -459,6 +459,7 @@ Trainer::Trainer(TrainDef def, const rollout::DistanceProgress& map_progress, di
   std::vector<std::string> distributions;
   if (sites_) distributions = {"map"};
   else if (def_.distribution == Distribution::mixed) distributions = {"uniform", "clustered"};
+  else if (def_.distribution == Distribution::varied) distributions = {"uniform", "clustered", "apart"};
   else distributions = {std::string(to_string(def_.distribution))};
   for (const auto& name : distributions) {
     const Distribution drawn = name == "map" ? Distribution::uniform : parse_distribution(name);

@@ -61,7 +61,7 @@ class VectorEnv:
     depot: None (free depots: each tour a closed cycle), a waypoint index (a shared depot,
     not allocated; its action is ignored), or "starts" (robot k leaves from its dock:
     starts=(K, 2) unit-square docks, or starts="random" for new docks per instance).
-    distribution: "uniform", "clustered" or "mixed"; features: "xy" (F=2) or "relative" (F=8).
+    distribution: "uniform", "clustered", "mixed", "apart" or "varied"; features: "xy" (F=2) or "relative" (F=8).
     threads: planning threads (0: all cores); results do not depend on it.
     autoreset_mode: AutoresetMode.SAME_STEP or AutoresetMode.DISABLED (see the module's docstring).
     """

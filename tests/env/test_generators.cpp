@@ -1,9 +1,12 @@
-// Seeded generators: NumPy-exact uniform instances, Gaussian-blob clustered ones.
+// Seeded generators: NumPy-exact uniform instances, Gaussian-blob clustered ones,
+// and the training distributions drawn from them.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <set>
 
 #include "env/error.hpp"
 #include "env/generators.hpp"
@@ -132,6 +135,58 @@ TEST(ClusteredGenerator, RejectsBadDefinitions) {
   EXPECT_THROW(clustered_instance(10, 1, {3, -0.1}), Error);
   EXPECT_THROW(clustered_instance(10, 1, {3, std::numeric_limits<double>::quiet_NaN()}), Error);
   EXPECT_THROW(clustered_instance(10, 1, {3, std::numeric_limits<double>::infinity()}), Error);
+}
+
+// ---------------------------------------------------------------- training distributions
+
+TEST(Distributions, NamesRoundTripAndAnUnknownOneListsThem) {
+  for (const char* name : {"uniform", "clustered", "mixed", "apart", "varied"})
+    EXPECT_EQ(to_string(parse_distribution(name)), name);
+  try {
+    parse_distribution("blobs");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "unknown distribution 'blobs' (known: uniform, clustered, mixed, apart, varied)");
+  }
+}
+
+// apart is the clustered draw with waypoint 0 drawn again, uniform, after it.
+TEST(Distributions, ApartIsClusteredWithWaypointZeroRedrawnUniform) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Pcg64 expected_rng(seed), rng(seed);
+    const Points blobs = draw_points(Distribution::clustered, 60, expected_rng);
+    const double x = expected_rng.uniform(), y = expected_rng.uniform();
+    Distribution drawn = Distribution::uniform;
+    const Points points = draw_points(Distribution::apart, 60, rng, &drawn);
+    EXPECT_EQ(drawn, Distribution::apart);
+    EXPECT_TRUE(same_bytes(points.bottomRows(59), blobs.bottomRows(59))) << seed;
+    EXPECT_EQ(points(0, 0), x);
+    EXPECT_EQ(points(0, 1), y);
+    EXPECT_NE(points(0, 0), blobs(0, 0));
+    EXPECT_EQ(rng(), expected_rng());  // the same stream position after
+  }
+  Pcg64 rng(4);
+  EXPECT_EQ(draw_points(Distribution::apart, 0, rng).rows(), 0);
+}
+
+// varied draws one side per instance, a third each, then exactly that side's draw.
+TEST(Distributions, VariedDrawsUniformClusteredOrApart) {
+  std::set<Distribution> sides;
+  int apart = 0;
+  constexpr int instances = 300;
+  for (std::uint64_t seed = 0; seed < instances; ++seed) {
+    Pcg64 rng(seed), replay(seed);
+    Distribution drawn = Distribution::varied;
+    const Points points = draw_points(Distribution::varied, 30, rng, &drawn);
+    const Distribution side = std::array{Distribution::uniform, Distribution::clustered, Distribution::apart}[replay.below(3)];
+    EXPECT_EQ(drawn, side) << seed;
+    EXPECT_TRUE(same_bytes(points, draw_points(side, 30, replay))) << seed;
+    sides.insert(drawn);
+    apart += drawn == Distribution::apart;
+  }
+  EXPECT_EQ(sides.size(), 3u);
+  EXPECT_GT(apart, instances / 4);
+  EXPECT_LT(apart, instances * 5 / 12);
 }
 
 }  // namespace

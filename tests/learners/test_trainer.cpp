@@ -471,6 +471,17 @@ TEST(Trainer, ValidationCoversEveryDistributionAndTheEndsOfEachRange) {
   EXPECT_NEAR(mean, trainer.kmeans().mean_cost, 1e-12);
 }
 
+// varied validates on each of its three sides, so a depot apart from the blobs has cells of its own.
+TEST(Trainer, VariedValidatesOnUniformClusteredAndApart) {
+  TrainDef def = fleet_def();
+  def.distribution = Distribution::varied;
+  def.robots_max = 4;
+  Trainer trainer(def);
+  std::set<std::string> distributions;
+  for (const auto& cell : trainer.validation_cells()) distributions.insert(cell.distribution);
+  EXPECT_EQ(distributions, (std::set<std::string>{"uniform", "clustered", "apart"}));
+}
+
 TEST(Trainer, ProblemSettingsAreChecked) {
   TrainDef fixed = small_def();
   fixed.robots_max = 5;  // mlp is built for one K
