@@ -29,7 +29,7 @@ struct CellPlan {
   bool single_thread = false;         // timing rows: one allocate-and-plan at a time
   std::string reference_name;
   std::optional<double> reference_cost;
-  std::string reference_row;          // else: the mean of this measured row is the reference
+  std::string reference_row;          // when set: this measured row's mean is the reference_cost
   std::vector<Published> published;   // quoted rows after the measured ones
   std::optional<double> published_seconds;  // Table II: the paper's time for this cell
 };
@@ -371,7 +371,7 @@ std::string default_refine(const std::string& suite) { return suite == "dan" || 
 std::string suite_notes(const std::string& suite) {
   if (suite == "shift")
     return "Instance families a fleet's user brings (benchmarks/suite/shift_families.hpp): uniform and clustered "
-           "are drawn as the min-max models were trained, the others are shapes no model saw. N = 100 counts the "
+           "are drawn as the shipped min-max model was trained, the others are shapes it never saw. N = 100 counts the "
            "depot, waypoint 0; min-max (makespan), closed tours, real distances in the unit square. Repetition r "
            "is the family's instance r, seeded with r. `search` runs once per instance; \"vs search\" is the gap "
            "to its mean. Reference: kmeans' mean in the same cell.";
