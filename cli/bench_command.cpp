@@ -127,7 +127,8 @@ void add_bench(CLI::App& app, distributed::Communicator& job) {
                 "Also run agents on cells their training record rules out (rows marked [outside training])");
   cmd->add_flag("--quick", args->quick,
                 "One or two cells (dan: every cell, 2 instances), 2 repetitions, tiny budgets: a smoke test");
-  cmd->add_option("--refine", args->refine, "Search budget of each +refine row: rounds or time (default 20; dan and shift 50ms)");
+  cmd->add_option("--refine", args->refine,
+                  "Search budget of each +refine row: rounds or time (default 20; dan and shift 50ms)");
   cmd->add_option("--search-budget", args->search_budget, "Budget of each run of the search reference")
       ->capture_default_str();
   cmd->add_option("--search-runs", args->search_runs, "Seeded runs of the search reference per cell; the best counts")

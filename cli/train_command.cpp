@@ -1,7 +1,8 @@
 // `mrta train --agent NAME [--init-from SPEC] [--agent-option k=v ...] --waypoints N|MIN:MAX --robots K|MIN:MAX --steps S
 //   --batch 32 --lr --lr-schedule constant|cosine --lambda --entropy --baseline batch|instance
 //   [--samples-per-instance S] [--scale-advantage] --objective sum|max --min-per-robot --open
-//   --depot none|first --starts none|random --distribution uniform|clustered|mixed|apart|varied --seed --out DIR [--resume]
+//   --depot none|first --starts none|random --distribution uniform|clustered|mixed|apart|varied --seed
+//   --out DIR [--resume]
 //   [--scenario FILE [--distance euclidean|grid] [--site-spacing M] [--grid-resolution M] [--from-starts]]
 //   [--config FILE]`
 // A run folder records its flags as config.toml, which --config reads back.
