@@ -178,8 +178,8 @@ TEST(Distributions, VariedDrawsUniformClusteredOrApart) {
     Pcg64 rng(seed), replay(seed);
     Distribution drawn = Distribution::varied;
     const Points points = draw_points(Distribution::varied, 30, rng, &drawn);
-    constexpr std::array sides{Distribution::uniform, Distribution::clustered, Distribution::apart};
-    const Distribution side = sides[replay.below(3)];
+    constexpr std::array choices{Distribution::uniform, Distribution::clustered, Distribution::apart};
+    const Distribution side = choices[replay.below(3)];
     EXPECT_EQ(drawn, side) << seed;
     EXPECT_TRUE(same_bytes(points, draw_points(side, 30, replay))) << seed;
     sides.insert(drawn);
