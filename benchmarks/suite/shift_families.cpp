@@ -39,8 +39,10 @@ Points aisle_targets(int count, Pcg64& rng) {
   return points;
 }
 
-// Three blobs in the far quarter of the square; clustered_points draws its
-// centres on the whole square, so they are drawn here and the noise added alike.
+// Three blobs in the far quarter of the square. clustered_points draws its
+// centres on the whole square; scaling its draw into the quarter would change
+// the committed instances in their last bits, so centres and noise are drawn
+// here in clustered_points' order.
 Points remote_blob_targets(int count, Pcg64& rng) {
   constexpr int blobs = 3;
   const double spread = ClusteredDef{}.spread;
@@ -56,40 +58,55 @@ Points remote_blob_targets(int count, Pcg64& rng) {
   return points;
 }
 
-Points family_points(const std::string& family, int n, Pcg64& rng) {
-  if (family == "uniform") return uniform_points(n, rng);
-  if (family == "clustered") return draw_points(Distribution::clustered, n, rng);
-  if (family == "corner-depot") return with_depot(0.0, 0.0, uniform_points(n - 1, rng));
-  if (family == "central-depot") return with_depot(0.5, 0.5, uniform_points(n - 1, rng));
-  if (family == "strip") {
-    Points points = uniform_points(n, rng);
-    points.col(1) *= 0.25;
-    return points;
-  }
-  if (family == "ring") return with_depot(0.5, 0.5, ring_targets(n - 1, rng));
-  if (family == "aisles") return with_depot(0.0, 0.5, aisle_targets(n - 1, rng));
-  if (family == "remote-depot") return with_depot(0.0, 0.0, remote_blob_targets(n - 1, rng));
-  std::string known;
-  for (const auto& name : shift_family_names()) known += (known.empty() ? "" : ", ") + name;
-  throw Error("bench shift: unknown instance family '" + family + "' (known: " + known + ")");
-}
+using FamilyDraw = Points (*)(int n, Pcg64& rng);
+
+struct Family {
+  const char* name;
+  FamilyDraw draw;  // all n waypoints, the depot first
+};
+
+// One table for the names and the draws, in the header's order.
+constexpr Family families[] = {
+    {"uniform", [](int n, Pcg64& rng) { return uniform_points(n, rng); }},
+    {"clustered", [](int n, Pcg64& rng) { return draw_points(Distribution::clustered, n, rng); }},
+    {"corner-depot", [](int n, Pcg64& rng) { return with_depot(0.0, 0.0, uniform_points(n - 1, rng)); }},
+    {"central-depot", [](int n, Pcg64& rng) { return with_depot(0.5, 0.5, uniform_points(n - 1, rng)); }},
+    {"strip",
+     [](int n, Pcg64& rng) {
+       Points points = uniform_points(n, rng);
+       points.col(1) *= 0.25;
+       return points;
+     }},
+    {"ring", [](int n, Pcg64& rng) { return with_depot(0.5, 0.5, ring_targets(n - 1, rng)); }},
+    {"aisles", [](int n, Pcg64& rng) { return with_depot(0.0, 0.5, aisle_targets(n - 1, rng)); }},
+    {"remote-depot", [](int n, Pcg64& rng) { return with_depot(0.0, 0.0, remote_blob_targets(n - 1, rng)); }},
+};
 
 }  // namespace
 
 const std::vector<std::string>& shift_family_names() {
-  static const std::vector<std::string> names = {"uniform", "clustered", "corner-depot", "central-depot",
-                                                 "strip",   "ring",      "aisles",       "remote-depot"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const Family& family : families) all.emplace_back(family.name);
+    return all;
+  }();
   return names;
 }
 
 Instance shift_instance(const std::string& family, int n, std::uint64_t seed) {
   if (n < 2)
     throw Error("bench shift: n counts the depot and at least one target, got n = " + std::to_string(n));
-  Pcg64 rng(seed);
-  Instance instance;
-  instance.waypoints = family_points(family, n, rng);
-  instance.name = family + "-n" + std::to_string(n) + "-s" + std::to_string(seed);
-  return instance;
+  for (const Family& known : families)
+    if (family == known.name) {
+      Pcg64 rng(seed);
+      Instance instance;
+      instance.waypoints = known.draw(n, rng);
+      instance.name = family + "-n" + std::to_string(n) + "-s" + std::to_string(seed);
+      return instance;
+    }
+  std::string known;
+  for (const auto& name : shift_family_names()) known += (known.empty() ? "" : ", ") + name;
+  throw Error("bench shift: unknown instance family '" + family + "' (known: " + known + ")");
 }
 
 }  // namespace mrta::bench
