@@ -248,7 +248,10 @@ TEST(BenchCommand, DanCountsInstancesNotRepetitions) {
   expect_bad_input("bench dan --quick --cells 50x7" + to, "--cells 50x7 is not a cell of DAN's Table 1 (50x5, 50x10");
   expect_bad_input("bench dan --quick --cells 50by5" + to, "--cells '50by5': expected n x m");
   expect_bad_input("bench paper --quick --cells 50x5" + to, "--cells is for the dan suite");
+  expect_bad_input("bench shift --quick --instances 5" + to, "--instances is for the dan suite");
+  expect_bad_input("bench shift --quick --agent no-such-model" + to, "no-such-model");
   EXPECT_FALSE(std::filesystem::exists(out / "dan.csv"));
+  EXPECT_FALSE(std::filesystem::exists(out / "shift.csv"));
 }
 
 TEST(BenchCommand, BadInputIsExitCode2WithTheReason) {
