@@ -1,7 +1,8 @@
 // Microbenchmarks of one allocate-and-plan per allocator on a seeded uniform
 // instance (K=3, min-sum, free depots, default planner), and of --refine's
 // route-to-route search from the kmeans plan for a fixed number of rounds.
-// BM_Allocator/<name>/<N>; BM_Refine/<rounds>/<N>.
+// BM_Allocator/<name>/<N>; BM_Refine/<rounds>/<N>; BM_RefineBudget/<ms>: how
+// close a time budget's refine ends to it (N = 100, K = 10, shared depot, max).
 #include <benchmark/benchmark.h>
 
 #include "env/generators.hpp"
@@ -24,6 +25,20 @@ void BM_Refine(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(mrta::solve(instance, def).plan.cost);
 }
 BENCHMARK(BM_Refine)->ArgNames({"rounds", "N"})->Args({20, 100})->Args({20, 200})->Unit(benchmark::kMillisecond);
+
+// The whole solve (distances, kmeans, planning, refine): about 1 ms above the
+// budget is the allocation, anything more an overrun of the refine.
+void BM_RefineBudget(benchmark::State& state) {
+  const mrta::Instance instance = mrta::uniform_instance(100, 3);
+  mrta::SolveDef def;
+  def.problem.robots = 10;
+  def.problem.objective = mrta::Objective::max;
+  def.problem.depot = mrta::DepotKind::shared;
+  def.problem.depot_index = 0;
+  def.refine = mrta::SearchBudget{0, static_cast<double>(state.range(0)) / 1000.0};
+  for (auto _ : state) benchmark::DoNotOptimize(mrta::solve(instance, def).plan.cost);
+}
+BENCHMARK(BM_RefineBudget)->ArgName("ms")->Arg(5)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
 
 const bool registered = [] {
   for (const std::string& name : mrta::allocator_names()) {

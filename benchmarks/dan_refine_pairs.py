@@ -56,6 +56,8 @@ def dan_instance(n, i):
 
 
 def solve(mrta, path, seed, robots, budget, method, force, samples=0):
+    """(cost, seconds, 0, "") of one `mrta solve --json`, or (None, None, exit code, stderr) if it failed.
+    seconds: the plan's own clock (allocation, planning and refine; not loading the model or the instance)."""
     command = [mrta, "solve", "--instance", path, "--seed", str(seed), "--robots", str(robots), "--objective", "max",
                "--depot", "0", "--refine", budget, "--json"]
     if method is None:
@@ -64,8 +66,9 @@ def solve(mrta, path, seed, robots, budget, method, force, samples=0):
         command += ["--agent", method] + (["--force"] if force else []) + (["--samples", str(samples)] if samples else [])
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
-        return None, done.returncode, done.stderr.strip()
-    return json.loads(done.stdout)["cost"], 0, ""
+        return None, None, done.returncode, done.stderr.strip()
+    plan = json.loads(done.stdout)
+    return plan["cost"], plan["seconds"], 0, ""
 
 
 def standard_error(values):
@@ -77,7 +80,7 @@ def needs_force(mrta, agent, folder, robots):
     """Whether the model refuses K = robots without --force (exit 2: outside its training record)."""
     path = os.path.join(folder, "probe.csv")
     np.savetxt(path, dan_instance(50, 0).astype(np.float64), delimiter=",", fmt="%.17g")
-    cost, code, why = solve(mrta, path, 0, robots, "1", agent, False)
+    cost, _, code, why = solve(mrta, path, 0, robots, "1", agent, False)
     if cost is not None:
         return False
     if code != 2:
@@ -85,11 +88,120 @@ def needs_force(mrta, agent, folder, robots):
     return True
 
 
+def budgets_of(text):
+    """The comma-separated --refine budgets; each is checked by mrta itself on its first solve."""
+    budgets = [b.strip() for b in text.split(",")]
+    if not all(budgets) or len(set(budgets)) != len(budgets):
+        fail(f"--refine {text}: expected distinct budgets separated by commas, such as 5ms,50ms")
+    return budgets
+
+
+def measure_cell(args, pool, paths, bounds, n, m, budget, force):
+    """One row: both starts (and the control rerun) on every instance of cell n x m with this search budget."""
+    methods = (None, args.agent, None) if args.control else (None, args.agent)
+    jobs = [(p, i, method) for i, p in enumerate(paths) for method in methods]
+    results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, budget, j[2], force, args.samples), jobs))
+    for (path, i, method), (cost, _, code, why) in zip(jobs, results):
+        if cost is None:
+            fail(f"{method or 'kmeans'} on {path} with --refine {budget} failed (exit {code}): {why}")
+    step = len(methods)
+    kmeans = np.array([r[0] for r in results[0::step]])
+    agent = np.array([r[0] for r in results[1::step]])
+    bound = np.array(bounds)
+    diff = 100.0 * (agent - kmeans) / kmeans
+    at_bound = lambda c: int(np.sum(c <= bound * (1.0 + 1e-9)))
+    row = {"waypoints": n, "robots": m, "refine": budget, "outside_training": force, "instances": args.instances,
+           "kmeans_refine": float(kmeans.mean()), "agent_refine": float(agent.mean()),
+           "kmeans_ms": 1e3 * float(np.mean([r[1] for r in results[0::step]])),
+           "agent_ms": 1e3 * float(np.mean([r[1] for r in results[1::step]])),
+           "diff_pct": float(diff.mean()), "diff_se_pct": standard_error(diff),
+           "agent_better": int(np.sum(agent < kmeans)), "agent_worse": int(np.sum(agent > kmeans)),
+           "kmeans_at_bound": at_bound(kmeans), "agent_at_bound": at_bound(agent),
+           "target_met": bool(agent.mean() <= kmeans.mean())}
+    if args.control:
+        rerun = np.array([r[0] for r in results[2::step]])
+        noise = 100.0 * (rerun - kmeans) / kmeans
+        row.update({"rerun_diff_pct": float(noise.mean()), "rerun_diff_se_pct": standard_error(noise),
+                    "rerun_better": int(np.sum(rerun < kmeans)), "rerun_worse": int(np.sum(rerun > kmeans))})
+    return row
+
+
+def write_table(args, record, rows, path):
+    start = f"best of {args.samples}" if args.samples else "greedy"
+    lines = [f"# Learned start ({start}) against kmeans start, both + refine {args.refine}, DAN's test set", "",
+             f"- command: `{record['command']}`", f"- date: {record['date']}", "",
+             f"Each instance solved once from each start, seeded with its index. Difference: mean ± standard error of "
+             f"the per-instance (agent − kmeans) / kmeans. At bound: plans of length 2 · max d(depot, x), optimal. "
+             f"ms: mean of the plans' own clock (allocation, planning and refine; a fresh process each, so the "
+             f"agent's first pass is cold). "
+             f"{'Rerun: kmeans + refine run again, its difference and better / worse against the first run. ' if args.control else ''}"
+             f"Target: the agent's mean at or below kmeans'.", "",
+             "| n | m | refine | instances | kmeans+refine | agent+refine | difference | agent better / worse | "
+             "at bound kmeans / agent | ms kmeans / agent |"
+             + (" rerun difference | rerun better / worse |" if args.control else "") + " target |",
+             "|---|---|---|---|---|---|---|---|---|---|" + ("---|---|" if args.control else "") + "---|"]
+    for r in rows:
+        mark = "met" if r["target_met"] else "**missed**"
+        outside = " [outside training]" if r["outside_training"] else ""
+        lines.append(f"| {r['waypoints']} | {r['robots']}{outside} | {r['refine']} | {r['instances']} | "
+                     f"{r['kmeans_refine']:.4f} | {r['agent_refine']:.4f} | "
+                     f"{r['diff_pct']:+.3f} ± {r['diff_se_pct']:.3f} % | "
+                     f"{r['agent_better']} / {r['agent_worse']} | {r['kmeans_at_bound']} / {r['agent_at_bound']} | "
+                     f"{r['kmeans_ms']:.1f} / {r['agent_ms']:.1f} | "
+                     + (f"{r['rerun_diff_pct']:+.3f} ± {r['rerun_diff_se_pct']:.3f} % | {r['rerun_better']} / {r['rerun_worse']} | "
+                        if args.control else "") + f"{mark} |")
+    text = "\n".join(lines) + "\n"
+    with open(path, "w") as f:
+        f.write(text)
+    return text
+
+
+def write_chart(rows, budgets, path):
+    """SVG: per cell, the difference (agent − kmeans, %) against the search budget, ± one standard error.
+    Below the zero line the learned start ends better."""
+    cells = list(dict.fromkeys((r["waypoints"], r["robots"]) for r in rows))
+    colours = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#a6761d"]
+    low = min(min(r["diff_pct"] - r["diff_se_pct"] for r in rows), 0.0)
+    high = max(max(r["diff_pct"] + r["diff_se_pct"] for r in rows), 0.0)
+    pad = 0.05 * (high - low or 1.0)
+    low, high = low - pad, high + pad
+    left, top, width, height = 70, 40, 520, 300
+    x = lambda b: left + width * (budgets.index(b) + 0.5) / len(budgets)
+    y = lambda v: top + height * (high - v) / (high - low)
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{left + width + 150}" height="{top + height + 60}" '
+           f'font-family="sans-serif" font-size="12">',
+           f'<rect width="100%" height="100%" fill="white"/>',
+           f'<text x="{left}" y="20" font-size="14">Learned start − kmeans start, both + refine, DAN\'s test set '
+           f'(% per instance, mean ± SE)</text>',
+           f'<rect x="{left}" y="{top}" width="{width}" height="{height}" fill="none" stroke="#888"/>',
+           f'<line x1="{left}" x2="{left + width}" y1="{y(0):.1f}" y2="{y(0):.1f}" stroke="black"/>']
+    for i in range(5):
+        v = low + (high - low) * i / 4
+        out.append(f'<text x="{left - 6}" y="{y(v) + 4:.1f}" text-anchor="end">{v:+.2f}</text>')
+    for b in budgets:
+        out.append(f'<text x="{x(b):.1f}" y="{top + height + 18}" text-anchor="middle">{b}</text>')
+    out.append(f'<text x="{left + width / 2}" y="{top + height + 40}" text-anchor="middle">refine budget</text>')
+    for c, (n, m) in enumerate(cells):
+        colour = colours[c % len(colours)]
+        mine = [r for r in rows if (r["waypoints"], r["robots"]) == (n, m)]
+        points = " ".join(f"{x(r['refine']):.1f},{y(r['diff_pct']):.1f}" for r in mine)
+        out.append(f'<polyline points="{points}" fill="none" stroke="{colour}" stroke-width="2"/>')
+        for r in mine:
+            px = x(r["refine"]) + 3 * (c - len(cells) / 2)  # nudge so the error bars do not hide each other
+            out.append(f'<line x1="{px:.1f}" x2="{px:.1f}" y1="{y(r["diff_pct"] - r["diff_se_pct"]):.1f}" '
+                       f'y2="{y(r["diff_pct"] + r["diff_se_pct"]):.1f}" stroke="{colour}"/>')
+        out.append(f'<text x="{left + width + 12}" y="{top + 16 + 18 * c}" fill="{colour}">n={n}, m={m}</text>')
+    out.append("</svg>")
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--mrta", default="build/mrta")
     parser.add_argument("--agent", default="minmax-depot")
-    parser.add_argument("--refine", default="50ms", help="search budget of both rows")
+    parser.add_argument("--refine", default="50ms",
+                        help="search budget of both rows; several, comma-separated (5ms,50ms), give a row each and a chart")
     parser.add_argument("--samples", type=int, default=0, help="the agent starts from its best of S samples (0: greedy)")
     parser.add_argument("--instances", type=int, default=500, help="the first N of the 500")
     parser.add_argument("--cells", default=",".join(f"{n}x{m}" for n, m in CELLS))
@@ -104,6 +216,7 @@ def main():
         fail(f"--cells {args.cells}: expected n x m cells such as 50x5,200x20")
     if any(cell not in CELLS for cell in cells):
         fail(f"--cells {args.cells}: not all cells of DAN's Table 1 ({known})")
+    budgets = budgets_of(args.refine)
     if args.samples < 0:
         fail(f"--samples {args.samples}: expected 0 (greedy) or more")
     if not 1 <= args.instances <= 500:
@@ -113,7 +226,7 @@ def main():
     rows = []
     began = time.monotonic()
     with tempfile.TemporaryDirectory() as folder, ThreadPoolExecutor(args.jobs) as pool:
-        for done_cells, (n, m) in enumerate(cells):
+        for n, m in cells:
             force = needs_force(args.mrta, args.agent, folder, m)
             paths, bounds = [], []
             for i in range(args.instances):
@@ -122,35 +235,13 @@ def main():
                 np.savetxt(path, points.astype(np.float64), delimiter=",", fmt="%.17g")  # the float32 exactly
                 paths.append(path)
                 bounds.append(2.0 * float(np.max(np.linalg.norm(points[1:].astype(np.float64) - points[0], axis=1))))
-            methods = (None, args.agent, None) if args.control else (None, args.agent)
-            jobs = [(p, i, method) for i, p in enumerate(paths) for method in methods]
-            results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, args.refine, j[2], force, args.samples),
-                                    jobs))
-            for (path, i, method), (cost, code, why) in zip(jobs, results):
-                if cost is None:
-                    fail(f"{method or 'kmeans'} on {path} failed (exit {code}): {why}")
-            step = len(methods)
-            kmeans = np.array([r[0] for r in results[0::step]])
-            agent = np.array([r[0] for r in results[1::step]])
-            bound = np.array(bounds)
-            diff = 100.0 * (agent - kmeans) / kmeans
-            at_bound = lambda c: int(np.sum(c <= bound * (1.0 + 1e-9)))
-            rows.append({"waypoints": n, "robots": m, "outside_training": force, "instances": args.instances,
-                         "kmeans_refine": float(kmeans.mean()), "agent_refine": float(agent.mean()),
-                         "diff_pct": float(diff.mean()), "diff_se_pct": standard_error(diff),
-                         "agent_better": int(np.sum(agent < kmeans)), "agent_worse": int(np.sum(agent > kmeans)),
-                         "kmeans_at_bound": at_bound(kmeans), "agent_at_bound": at_bound(agent),
-                         "target_met": bool(agent.mean() <= kmeans.mean())})
-            if args.control:
-                rerun = np.array([r[0] for r in results[2::step]])
-                noise = 100.0 * (rerun - kmeans) / kmeans
-                rows[-1].update({"rerun_diff_pct": float(noise.mean()),
-                                 "rerun_diff_se_pct": standard_error(noise),
-                                 "rerun_better": int(np.sum(rerun < kmeans)), "rerun_worse": int(np.sum(rerun > kmeans))})
-            if sys.stderr.isatty():
-                elapsed = time.monotonic() - began
-                eta = elapsed / (done_cells + 1) * (len(cells) - done_cells - 1)
-                print(f"\r{done_cells + 1}/{len(cells)} cells, {elapsed:.0f} s, ETA {eta:.0f} s", end="", file=sys.stderr)
+            for budget in budgets:
+                rows.append(measure_cell(args, pool, paths, bounds, n, m, budget, force))
+                if sys.stderr.isatty():
+                    done, total = len(rows), len(cells) * len(budgets)
+                    elapsed = time.monotonic() - began
+                    eta = elapsed / done * (total - done)
+                    print(f"\r{done}/{total} cells x budgets, {elapsed:.0f} s, ETA {eta:.0f} s", end="", file=sys.stderr)
     if sys.stderr.isatty():
         print(file=sys.stderr)
     os.makedirs(args.out, exist_ok=True)
@@ -160,28 +251,9 @@ def main():
               "agent_samples": args.samples, "rows": rows}
     with open(os.path.join(args.out, "dan_refine_pairs.json"), "w") as f:
         json.dump(record, f, indent=2)
-    start = f"best of {args.samples}" if args.samples else "greedy"
-    lines = [f"# Learned start ({start}) against kmeans start, both + refine {args.refine}, DAN's test set", "",
-             f"- command: `{record['command']}`", f"- date: {record['date']}", "",
-             f"Each instance solved once from each start, seeded with its index. Difference: mean ± standard error of "
-             f"the per-instance (agent − kmeans) / kmeans. At bound: plans of length 2 · max d(depot, x), optimal. "
-             f"{'Rerun: kmeans + refine run again, its difference and better / worse against the first run. ' if args.control else ''}"
-             f"Target: the agent's mean at or below kmeans'.", "",
-             "| n | m | instances | kmeans+refine | agent+refine | difference | agent better / worse | at bound kmeans / agent |"
-             + (" rerun difference | rerun better / worse |" if args.control else "") + " target |",
-             "|---|---|---|---|---|---|---|---|" + ("---|---|" if args.control else "") + "---|"]
-    for r in rows:
-        mark = "met" if r["target_met"] else "**missed**"
-        outside = " [outside training]" if r["outside_training"] else ""
-        lines.append(f"| {r['waypoints']} | {r['robots']}{outside} | {r['instances']} | {r['kmeans_refine']:.4f} | "
-                     f"{r['agent_refine']:.4f} | {r['diff_pct']:+.3f} ± {r['diff_se_pct']:.3f} % | "
-                     f"{r['agent_better']} / {r['agent_worse']} | {r['kmeans_at_bound']} / {r['agent_at_bound']} | "
-                     + (f"{r['rerun_diff_pct']:+.3f} ± {r['rerun_diff_se_pct']:.3f} % | {r['rerun_better']} / {r['rerun_worse']} | "
-                        if args.control else "") + f"{mark} |")
-    text = "\n".join(lines) + "\n"
-    with open(os.path.join(args.out, "dan_refine_pairs.md"), "w") as f:
-        f.write(text)
-    print(text)
+    print(write_table(args, record, rows, os.path.join(args.out, "dan_refine_pairs.md")))
+    if len(budgets) > 1:
+        write_chart(rows, budgets, os.path.join(args.out, "dan_refine_pairs.svg"))
     return 0 if all(r["target_met"] for r in rows) else 1
 
 

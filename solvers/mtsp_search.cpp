@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <utility>
 #include <string>
@@ -46,6 +47,30 @@ namespace {
 constexpr int neighbour_count = 12;   // candidate partners per waypoint for the inter-tour moves
 constexpr int stall_rounds = 100;     // rounds without a new best before a restart
 constexpr double tolerance = 1e-9;    // relative: smaller gains are rounding, not progress
+// Of a time budget, the share kept for the final polish: the ils planner on
+// the longest tour (which decides a makespan) gains up to ~0.4 % at 50 stops
+// in ~3 ms, more than as many milliseconds of rounds buy.
+constexpr double polish_share = 0.1;
+constexpr int stops_between_clock_reads = 16;  // a descent reads the clock this often (~0.1 ms at N = 100)
+
+// When a time budget runs out; never under a round budget, which keeps such a
+// search deterministic.
+class Deadline {
+ public:
+  using Clock = std::chrono::steady_clock;
+  Deadline() = default;
+  Deadline(Clock::time_point from, double seconds)
+      : at_(from + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds))) {}
+  bool passed() const { return at_ && Clock::now() >= *at_; }
+  // Seconds left, 0 once passed; infinity without a deadline.
+  double seconds_left() const {
+    if (!at_) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(*at_ - Clock::now()).count());
+  }
+
+ private:
+  std::optional<Clock::time_point> at_;
+};
 
 // Plan quality in the order the objective ranks it: makespan first for `max`
 // (the total breaks ties, so a move that shortens a tour off the critical one
@@ -122,8 +147,10 @@ class Search {
       }
   }
 
-  // First-improvement descent to a plan no inter-tour move and no re-planning improves.
-  void descend() {
+  // First-improvement descent to a plan no inter-tour move and no re-planning
+  // improves, or until `stop` passes: every move keeps the plan valid and its
+  // lengths exact, so a descent cut short leaves a plan as good as any it passed.
+  void descend(const Deadline& stop = {}) {
     std::vector<int> order = stops_;
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng_.below(i)]);
     for (bool improved = true; improved;) {
@@ -133,19 +160,38 @@ class Search {
           dirty_[static_cast<std::size_t>(r)] = false;
           replan(r);
         }
-      for (int x : order)
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        if (i % stops_between_clock_reads == 0 && stop.passed()) return;
+        const int x = order[i];
         improved |= try_relocate(x) || try_swap(x) || try_exchange(x) || (tails_ && try_two_opt_star(x));
+      }
     }
   }
 
-  // Re-plans every tour with the ils planner: the search compares plans by
-  // two-opt tours (fast, within about 1 % of optimal), the answer deserves better.
-  void polish() {
-    const auto ils = make_planner("ils");
-    for (int r = 0; r < robots(); ++r) {
+  // Re-plans the tours with the ils planner, longest first, until `end`: the
+  // search compares plans by two-opt tours (fast, within about 1 % of
+  // optimal), the answer deserves better, and the longest tour is the makespan.
+  // Each tour's seed is drawn in tour order whatever the order of polishing, so
+  // a polish that `end` does not cut short gives the same tours as before.
+  void polish(const Deadline& end = {}) {
+    std::vector<std::uint64_t> seeds(static_cast<std::size_t>(robots()));
+    std::vector<int> order;
+    for (int r = 0; r < robots(); ++r)
+      if (size(r) >= 4) {  // up to 3 stops every planner is exact
+        seeds[static_cast<std::size_t>(r)] = derive_seed(rng_(), 0);
+        order.push_back(r);
+      }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return lengths_[static_cast<std::size_t>(a)] > lengths_[static_cast<std::size_t>(b)];
+    });
+    for (int r : order) {
+      const double left = end.seconds_left();
+      if (left <= 0.0) return;
+      PlannerOptions options;
+      if (std::isfinite(left)) options.ils_seconds = left;
       auto& route = routes_[static_cast<std::size_t>(r)];
-      if (route.size() < 4) continue;  // up to 3 stops every planner is exact
-      ils->plan(dist_, route, ends_[static_cast<std::size_t>(r)], derive_seed(rng_(), 0), tour_);
+      make_planner("ils", options)->plan(dist_, route, ends_[static_cast<std::size_t>(r)],
+                                         seeds[static_cast<std::size_t>(r)], tour_);
       if (tour_.length < lengths_[static_cast<std::size_t>(r)]) {
         route.assign(tour_.stops.begin(), tour_.stops.end());
         refresh(r);
@@ -480,11 +526,11 @@ class Search {
 
 Plan search_mtsp(const Points& points, const DistanceMatrix& dist, const ProblemDef& problem, const Plan& start,
                  SearchBudget budget, std::uint64_t seed) {
-  const auto began = std::chrono::steady_clock::now();
-  auto out_of_time = [&] {
-    return budget.seconds > 0.0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() >= budget.seconds;
-  };
+  const auto began = Deadline::Clock::now();
+  const bool timed = budget.seconds > 0.0;
+  // The rounds stop early enough to leave the polish its share; the polish stops at the budget.
+  const Deadline rounds_end = timed ? Deadline(began, (1.0 - polish_share) * budget.seconds) : Deadline();
+  const Deadline end = timed ? Deadline(began, budget.seconds) : Deadline();
   Search search(points, dist, problem, seed);
   search.load(start.routes);
   search.repair();
@@ -494,7 +540,7 @@ Plan search_mtsp(const Points& points, const DistanceMatrix& dist, const Problem
   auto best = search.routes(), current = best;
   Score best_score = search.score(), current_score = best_score;
   int stall = 0;
-  for (int round = 0; (budget.rounds == 0 || round < budget.rounds) && !out_of_time(); ++round) {
+  for (int round = 0; (budget.rounds == 0 || round < budget.rounds) && !rounds_end.passed(); ++round) {
     const bool restart = stall >= stall_rounds;
     if (restart) {
       search.load_kmeans(search.rng()());
@@ -503,7 +549,7 @@ Plan search_mtsp(const Points& points, const DistanceMatrix& dist, const Problem
       search.load(current, true);
       search.kick();
     }
-    search.descend();
+    search.descend(rounds_end);
     if (restart || improves(problem.objective, search.score(), current_score)) {
       current = search.routes();
       current_score = search.score();
@@ -517,7 +563,7 @@ Plan search_mtsp(const Points& points, const DistanceMatrix& dist, const Problem
     }
   }
   search.load(best, true);
-  search.polish();
+  search.polish(end);
   return search.plan();
 }
 

@@ -15,14 +15,17 @@
 // min-sum optimum's singleton tours appear), descends again and keeps the
 // result if it is better; after a run of rounds without a new best it restarts
 // from a fresh seeded k-means allocation. The best plan's tours are finally
-// re-planned by the ils planner.
+// re-planned by the ils planner, longest first.
 //
 // Every objective (sum: total length; max: longest tour first, total second),
 // every depot kind, open tours, and min_per_robot: no move leaves a tour with
 // fewer waypoints than that (a degenerate starting plan is repaired first).
 // Costs are in the distance matrix's units. Deterministic for a seed under a
-// round budget; a time budget stops wherever the clock says, but never before
-// the first descent from the start plan is complete.
+// round budget. A time budget bounds the whole search, the polish included:
+// the rounds stop at 90 % of it (a descent reads the clock every 16 waypoints)
+// and the polish, cut short by the clock, ends at the budget; the only
+// overrun is the first descent from the start plan, which always completes,
+// so a budget shorter than it gives that descent's plan unpolished.
 #pragma once
 
 #include <cstdint>

@@ -22,6 +22,8 @@ def run_script(*args):
     (["--instances", "0"], "--instances must be 1..500"),
     (["--instances", "501"], "--instances must be 1..500"),
     (["--samples", "-1"], "--samples -1: expected 0 (greedy) or more"),
+    (["--refine", "5ms,5ms"], "--refine 5ms,5ms: expected distinct budgets"),
+    (["--refine", "5ms,"], "--refine 5ms,: expected distinct budgets"),
 ])
 def test_bad_input_exits_2_naming_it(cli, tmp_path, args, message):
     r = run_script(*args, "--out", tmp_path)
@@ -84,3 +86,22 @@ def test_the_sampled_start_is_the_solve_it_names(cli, tmp_path):
         costs.append(json.loads(out)["cost"])
     assert record["rows"][0]["agent_refine"] == pytest.approx(sum(costs) / 2, rel=1e-12)
     assert "# Learned start (best of 4)" in (tmp_path / "pairs" / "dan_refine_pairs.md").read_text()
+
+
+def test_several_budgets_give_a_row_each_and_a_chart(cli, tmp_path):
+    # Round budgets are deterministic: each budget's row must be what a run with that budget alone gives.
+    r = run_script("--cells", "50x5", "--instances", 2, "--refine", "1,3", "--agent", "minmax-depot",
+                   "--out", tmp_path / "both")
+    assert r.returncode in (0, 1), r.stderr
+    rows = json.loads((tmp_path / "both" / "dan_refine_pairs.json").read_text())["rows"]
+    assert [row["refine"] for row in rows] == ["1", "3"]
+    for row in rows:
+        assert row["kmeans_ms"] > 0 and row["agent_ms"] > 0
+        alone = run_script("--cells", "50x5", "--instances", 2, "--refine", row["refine"], "--agent", "minmax-depot",
+                           "--out", tmp_path / row["refine"])
+        assert alone.returncode in (0, 1), alone.stderr
+        (single,) = json.loads((tmp_path / row["refine"] / "dan_refine_pairs.json").read_text())["rows"]
+        assert single["kmeans_refine"] == row["kmeans_refine"] and single["agent_refine"] == row["agent_refine"]
+    chart = (tmp_path / "both" / "dan_refine_pairs.svg").read_text()
+    assert chart.startswith("<svg") and chart.count("<polyline") == 1 and "n=50, m=5" in chart
+    assert not (tmp_path / "1" / "dan_refine_pairs.svg").exists()  # one budget: no chart

@@ -116,6 +116,44 @@ TEST(MtspSearch, SameSeedSamePlanUnderARoundBudget) {
   EXPECT_EQ(a.plan.cost, b.plan.cost);
 }
 
+TEST(MtspSearch, ATimeBudgetCutsDescentsShortYetLeavesValidPlans) {
+  // 2 ms stops descents and the polish wherever the clock says: every plan
+  // they leave must still be whole, exactly measured and no worse than the start.
+  const Instance instance = with_starts(uniform_instance(60, 3), 5);
+  const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
+  for (const ProblemDef& problem : problem_shapes(60)) {
+    const DistanceMatrix dist = plan_distances(instance, problem, Metric::euclidean);
+    SolveDef def;
+    def.problem = problem;
+    const Plan start = solve(instance, def).plan;
+    const Plan plan = search_mtsp(unit, dist, problem, start, {0, 0.002}, 3);
+    expect_valid(plan, dist, problem, 60, describe(problem));
+    EXPECT_LE(plan.cost, start.cost + 1e-9) << describe(problem);
+  }
+}
+
+TEST(MtspSearch, ABudgetShorterThanTheFirstDescentGivesThatDescentsPlan) {
+  // The first descent always completes; nothing after it may run once the
+  // budget has passed, so the plan cannot depend on the clock.
+  const Instance instance = uniform_instance(100, 7);
+  const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
+  ProblemDef problem;
+  problem.robots = 5;
+  problem.objective = Objective::max;
+  problem.depot = DepotKind::shared;
+  problem.depot_index = 0;
+  const DistanceMatrix dist(instance.waypoints);
+  SolveDef def;
+  def.problem = problem;
+  const Plan start = solve(instance, def).plan;
+  const Plan a = search_mtsp(unit, dist, problem, start, {0, 1e-9}, 4);
+  const Plan b = search_mtsp(unit, dist, problem, start, {0, 1e-9}, 4);
+  EXPECT_EQ(a.routes, b.routes);
+  EXPECT_LT(a.cost, start.cost);  // the descent did run
+  // Rounds would have improved it: this instance tells a run that stopped after the descent from one that did not.
+  EXPECT_LT(search_mtsp(unit, dist, problem, start, {50, 0.0}, 4).cost, a.cost);
+}
+
 TEST(MtspSearch, MinSumWithFreeDepotsEndsInOneLongTourAndTinyOnes) {
   // Free depots, sum objective: a tour of one waypoint costs nothing, so good
   // plans are one long tour and K-1 tiny ones (DESIGN.md's 98/1/1).
