@@ -47,9 +47,10 @@ namespace {
 constexpr int neighbour_count = 12;   // candidate partners per waypoint for the inter-tour moves
 constexpr int stall_rounds = 100;     // rounds without a new best before a restart
 constexpr double tolerance = 1e-9;    // relative: smaller gains are rounding, not progress
-// Of a time budget, the share kept for the final polish: the ils planner on
-// the longest tour (which decides a makespan) gains up to ~0.4 % at 50 stops
-// in ~3 ms, more than as many milliseconds of rounds buy.
+// Of a time budget, the share kept for the final polish. On the longest tour
+// (the makespan) the ils planner gained 0-0.37 % at 50 stops (6 instances,
+// N = 100, K = 2, 3-4 ms a tour); 10 ms more of rounds buy about 0.1 % at
+// N = 100, K = 5 (docs/benchmarks.md).
 constexpr double polish_share = 0.1;
 constexpr int stops_between_clock_reads = 16;  // a descent reads the clock this often (~0.1 ms at N = 100)
 
