@@ -80,7 +80,8 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--ils-seconds", args->ils_seconds, "ils planner: time budget per tour, 0 = none")
       ->capture_default_str();
   cmd->add_option("--refine", args->refine,
-                  "Improve the plan by route-to-route search for BUDGET: rounds (500) or time (50ms, 2s)");
+                  "Improve the plan by route-to-route search for BUDGET: rounds (500) or time (50ms, 2s; bounds the whole "
+                  "search but its first descent)");
   cmd->add_option("--search-budget", args->search_budget,
                   "With --allocator search: its BUDGET, rounds or time (default: 1000 rounds)");
   auto* scenario = cmd->add_option("--scenario", args->scenario_file,
