@@ -165,7 +165,7 @@ def write_chart(rows, budgets, path):
     high = max(max(r["diff_pct"] + r["diff_se_pct"] for r in rows), 0.0)
     pad = 0.05 * (high - low or 1.0)
     low, high = low - pad, high + pad
-    left, top, width, height = 70, 40, 520, 300
+    left, top, width, height = 80, 40, 520, 300
     x = lambda b: left + width * (budgets.index(b) + 0.5) / len(budgets)
     y = lambda v: top + height * (high - v) / (high - low)
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{left + width + 150}" height="{top + height + 60}" '
@@ -177,19 +177,22 @@ def write_chart(rows, budgets, path):
            f'<line x1="{left}" x2="{left + width}" y1="{y(0):.1f}" y2="{y(0):.1f}" stroke="black"/>']
     for i in range(5):
         v = low + (high - low) * i / 4
-        out.append(f'<text x="{left - 6}" y="{y(v) + 4:.1f}" text-anchor="end">{v:+.2f}</text>')
+        out.append(f'<text x="{left - 6}" y="{y(v) + 4:.1f}" text-anchor="end">{v:+.2f} %</text>')
     for b in budgets:
         out.append(f'<text x="{x(b):.1f}" y="{top + height + 18}" text-anchor="middle">{b}</text>')
-    out.append(f'<text x="{left + width / 2}" y="{top + height + 40}" text-anchor="middle">refine budget</text>')
+    out.append(f'<text x="{left + width / 2}" y="{top + height + 40}" text-anchor="middle">refine budget '
+               f'(below the line the learned start ends better)</text>')
     for c, (n, m) in enumerate(cells):
         colour = colours[c % len(colours)]
         mine = [r for r in rows if (r["waypoints"], r["robots"]) == (n, m)]
-        points = " ".join(f"{x(r['refine']):.1f},{y(r['diff_pct']):.1f}" for r in mine)
+        nudge = 4 * (c - (len(cells) - 1) / 2)  # each cell a little aside, so the error bars do not hide each other
+        points = " ".join(f"{x(r['refine']) + nudge:.1f},{y(r['diff_pct']):.1f}" for r in mine)
         out.append(f'<polyline points="{points}" fill="none" stroke="{colour}" stroke-width="2"/>')
         for r in mine:
-            px = x(r["refine"]) + 3 * (c - len(cells) / 2)  # nudge so the error bars do not hide each other
+            px = x(r["refine"]) + nudge
             out.append(f'<line x1="{px:.1f}" x2="{px:.1f}" y1="{y(r["diff_pct"] - r["diff_se_pct"]):.1f}" '
                        f'y2="{y(r["diff_pct"] + r["diff_se_pct"]):.1f}" stroke="{colour}"/>')
+            out.append(f'<circle cx="{px:.1f}" cy="{y(r["diff_pct"]):.1f}" r="2.5" fill="{colour}"/>')
         out.append(f'<text x="{left + width + 12}" y="{top + 16 + 18 * c}" fill="{colour}">n={n}, m={m}</text>')
     out.append("</svg>")
     with open(path, "w") as f:
