@@ -65,6 +65,21 @@ std::string describe(const ProblemDef& p) {
          (p.open ? " open" : " closed") + " min " + std::to_string(p.min_per_robot);
 }
 
+// Refines the default plan of `instance` (waypoints and 3 starts) under every
+// problem shape with `budget`: each result valid and no worse than its start.
+void expect_valid_and_no_worse_on_every_shape(const Instance& instance, SearchBudget budget, std::uint64_t seed) {
+  const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
+  for (const ProblemDef& problem : problem_shapes(instance.size())) {
+    const DistanceMatrix dist = plan_distances(instance, problem, Metric::euclidean);
+    SolveDef def;
+    def.problem = problem;
+    const Plan start = solve(instance, def).plan;
+    const Plan plan = search_mtsp(unit, dist, problem, start, budget, seed);
+    expect_valid(plan, dist, problem, instance.size(), describe(problem));
+    EXPECT_LE(plan.cost, start.cost + 1e-9) << describe(problem);
+  }
+}
+
 }  // namespace
 
 TEST(SearchBudget, ParsesRoundsAndTimes) {
@@ -81,17 +96,7 @@ TEST(SearchBudget, ParsesRoundsAndTimes) {
 }
 
 TEST(MtspSearch, NeverWorseThanItsStartAndAlwaysValid) {
-  const Instance instance = with_starts(uniform_instance(24, 3), 4);
-  const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
-  for (const ProblemDef& problem : problem_shapes(24)) {
-    const DistanceMatrix dist = plan_distances(instance, problem, Metric::euclidean);
-    SolveDef def;
-    def.problem = problem;
-    const Plan start = solve(instance, def).plan;
-    const Plan plan = search_mtsp(unit, dist, problem, start, {30, 0.0}, 1);
-    expect_valid(plan, dist, problem, 24, describe(problem));
-    EXPECT_LE(plan.cost, start.cost + 1e-9) << describe(problem);
-  }
+  expect_valid_and_no_worse_on_every_shape(with_starts(uniform_instance(24, 3), 4), {30, 0.0}, 1);
 }
 
 TEST(MtspSearch, RepairsADegenerateStart) {
@@ -119,17 +124,7 @@ TEST(MtspSearch, SameSeedSamePlanUnderARoundBudget) {
 TEST(MtspSearch, ATimeBudgetCutsDescentsShortYetLeavesValidPlans) {
   // 2 ms stops descents and the polish wherever the clock says: every plan
   // they leave must still be whole, exactly measured and no worse than the start.
-  const Instance instance = with_starts(uniform_instance(60, 3), 5);
-  const Points unit = Normalisation::fit(instance.waypoints).apply(instance.waypoints);
-  for (const ProblemDef& problem : problem_shapes(60)) {
-    const DistanceMatrix dist = plan_distances(instance, problem, Metric::euclidean);
-    SolveDef def;
-    def.problem = problem;
-    const Plan start = solve(instance, def).plan;
-    const Plan plan = search_mtsp(unit, dist, problem, start, {0, 0.002}, 3);
-    expect_valid(plan, dist, problem, 60, describe(problem));
-    EXPECT_LE(plan.cost, start.cost + 1e-9) << describe(problem);
-  }
+  expect_valid_and_no_worse_on_every_shape(with_starts(uniform_instance(60, 3), 5), {0, 0.002}, 3);
 }
 
 TEST(MtspSearch, ABudgetShorterThanTheFirstDescentGivesThatDescentsPlan) {
