@@ -14,6 +14,9 @@ the per-instance % difference), how many instances each start ends better on,
 and how many plans reach the lower bound 2 · max_x d(depot, x) (no tour that
 visits the farthest waypoint is shorter, so such a plan is optimal).
 A cell the model was not trained for is run with --force and marked.
+With --seed-offset K the search of instance i is seeded with i + K instead: the
+same instances, an independent draw of the search's randomness, so runs with
+different offsets replicate a difference that one seed may owe to chance.
 With --control, kmeans + refine runs a second time: a time budget stops the
 search wherever the clock says, so the rerun's difference to the first run is
 the yardstick for how much of the agent's difference is the clock's.
@@ -99,7 +102,7 @@ def budgets_of(text):
 def measure_cell(args, pool, paths, bounds, n, m, budget, force):
     """One row: both starts (and the control rerun) on every instance of cell n x m with this search budget."""
     methods = (None, args.agent, None) if args.control else (None, args.agent)
-    jobs = [(p, i, method) for i, p in enumerate(paths) for method in methods]
+    jobs = [(p, i + args.seed_offset, method) for i, p in enumerate(paths) for method in methods]
     results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, budget, j[2], force, args.samples), jobs))
     for (path, i, method), (cost, _, code, why) in zip(jobs, results):
         if cost is None:
@@ -111,6 +114,7 @@ def measure_cell(args, pool, paths, bounds, n, m, budget, force):
     diff = 100.0 * (agent - kmeans) / kmeans
     at_bound = lambda c: int(np.sum(c <= bound * (1.0 + 1e-9)))
     row = {"waypoints": n, "robots": m, "refine": budget, "outside_training": force, "instances": args.instances,
+           "seed_offset": args.seed_offset,
            "kmeans_refine": float(kmeans.mean()), "agent_refine": float(agent.mean()),
            "kmeans_ms": 1e3 * float(np.mean([r[1] for r in results[0::step]])),
            "agent_ms": 1e3 * float(np.mean([r[1] for r in results[1::step]])),
@@ -128,9 +132,10 @@ def measure_cell(args, pool, paths, bounds, n, m, budget, force):
 
 def write_table(args, record, rows, path):
     start = f"best of {args.samples}" if args.samples else "greedy"
+    seeds = f"its index + {args.seed_offset}" if args.seed_offset else "its index"
     lines = [f"# Learned start ({start}) against kmeans start, both + refine {args.refine}, DAN's test set", "",
              f"- command: `{record['command']}`", f"- date: {record['date']}", "",
-             f"Each instance solved once from each start, seeded with its index. Difference: mean ± standard error of "
+             f"Each instance solved once from each start, seeded with {seeds}. Difference: mean ± standard error of "
              f"the per-instance (agent − kmeans) / kmeans. At bound: plans of length 2 · max d(depot, x), optimal. "
              f"ms: mean of the plans' own clock (allocation, planning and refine; a fresh process each, so the "
              f"agent's first pass is cold). "
@@ -209,6 +214,8 @@ def main():
     parser.add_argument("--instances", type=int, default=500, help="the first N of the 500")
     parser.add_argument("--cells", default=",".join(f"{n}x{m}" for n, m in CELLS))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="solves at once (one core each)")
+    parser.add_argument("--seed-offset", type=int, default=0,
+                        help="seed instance i's search with i + K (0: i, as `mrta bench dan` does)")
     parser.add_argument("--control", action="store_true", help="also rerun kmeans + refine (the noise yardstick)")
     parser.add_argument("--out", default="bench-results")
     args = parser.parse_args()
@@ -222,6 +229,8 @@ def main():
     budgets = budgets_of(args.refine)
     if args.samples < 0:
         fail(f"--samples {args.samples}: expected 0 (greedy) or more")
+    if args.seed_offset < 0:
+        fail(f"--seed-offset {args.seed_offset}: expected 0 or more")
     if not 1 <= args.instances <= 500:
         fail("--instances must be 1..500")
     if not os.access(args.mrta, os.X_OK):
@@ -251,7 +260,7 @@ def main():
     record = {"command": " ".join(sys.argv),
               "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
               "machine": platform.processor() or platform.machine(), "refine": args.refine, "agent": args.agent,
-              "agent_samples": args.samples, "rows": rows}
+              "agent_samples": args.samples, "seed_offset": args.seed_offset, "rows": rows}
     with open(os.path.join(args.out, "dan_refine_pairs.json"), "w") as f:
         json.dump(record, f, indent=2)
     print(write_table(args, record, rows, os.path.join(args.out, "dan_refine_pairs.md")))

@@ -24,6 +24,7 @@ def run_script(*args):
     (["--samples", "-1"], "--samples -1: expected 0 (greedy) or more"),
     (["--refine", "5ms,5ms"], "--refine 5ms,5ms: expected distinct budgets"),
     (["--refine", "5ms,"], "--refine 5ms,: expected distinct budgets"),
+    (["--seed-offset", "-1"], "--seed-offset -1: expected 0 or more"),
 ])
 def test_bad_input_exits_2_naming_it(cli, tmp_path, args, message):
     r = run_script(*args, "--out", tmp_path)
@@ -105,3 +106,26 @@ def test_several_budgets_give_a_row_each_and_a_chart(cli, tmp_path):
     chart = (tmp_path / "both" / "dan_refine_pairs.svg").read_text()
     assert chart.startswith("<svg") and chart.count("<polyline") == 1 and "n=50, m=5" in chart
     assert not (tmp_path / "1" / "dan_refine_pairs.svg").exists()  # one budget: no chart
+
+
+def test_a_seed_offset_seeds_instance_i_with_i_plus_it(cli, tmp_path):
+    # --seed-offset K replicates a run with the search's randomness drawn afresh: instance i's solves are
+    # `mrta solve --seed i+K`. With a round budget the plans are deterministic, so the means must be those solves'.
+    spec = importlib.util.spec_from_file_location("pairs", SOURCE_DIR / "benchmarks" / "dan_refine_pairs.py")
+    pairs = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pairs)
+    r = run_script("--cells", "50x5", "--instances", 2, "--refine", "2", "--agent", "minmax-depot",
+                   "--seed-offset", 7, "--out", tmp_path / "pairs")
+    assert r.returncode in (0, 1), r.stderr
+    record = json.loads((tmp_path / "pairs" / "dan_refine_pairs.json").read_text())
+    assert record["seed_offset"] == 7 and record["rows"][0]["seed_offset"] == 7
+    kmeans = []
+    for i in range(2):
+        path = tmp_path / f"{i}.csv"
+        pairs.np.savetxt(path, pairs.dan_instance(50, i).astype(pairs.np.float64), delimiter=",", fmt="%.17g")
+        code, out, err = cli("solve", "--instance", path, "--seed", i + 7, "--robots", 5, "--objective", "max",
+                             "--depot", 0, "--refine", 2, "--json", "--allocator", "kmeans")
+        assert code == 0, err
+        kmeans.append(json.loads(out)["cost"])
+    assert record["rows"][0]["kmeans_refine"] == pytest.approx(sum(kmeans) / 2, rel=1e-12)
+    assert "seeded with its index + 7" in (tmp_path / "pairs" / "dan_refine_pairs.md").read_text()
