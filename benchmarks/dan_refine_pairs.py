@@ -14,9 +14,11 @@ the per-instance % difference), how many instances each start ends better on,
 and how many plans reach the lower bound 2 · max_x d(depot, x) (no tour that
 visits the farthest waypoint is shorter, so such a plan is optimal).
 A cell the model was not trained for is run with --force and marked.
-With --seed-offset K the search of instance i is seeded with i + K instead: the
-same instances, an independent draw of the search's randomness, so runs with
-different offsets replicate a difference that one seed may owe to chance.
+With --seed-offsets K1,K2,... each instance i is solved once per offset, its
+search seeded with i + K: the same instances, independent draws of the
+search's randomness (one seed replicates a difference it may owe to chance).
+The difference is then averaged over the seeds instance by instance, its
+standard error taken over the instances, and each seed's mean is listed.
 With --control, kmeans + refine runs a second time: a time budget stops the
 search wherever the clock says, so the rerun's difference to the first run is
 the yardstick for how much of the agent's difference is the clock's.
@@ -99,43 +101,61 @@ def budgets_of(text):
     return budgets
 
 
+def seed_offsets_of(text):
+    """The comma-separated --seed-offsets: distinct integers, 0 or more."""
+    try:
+        offsets = [int(o) for o in text.split(",")]
+    except ValueError:
+        offsets = []
+    if not offsets or min(offsets) < 0 or len(set(offsets)) != len(offsets):
+        fail(f"--seed-offsets {text}: expected distinct integers 0 or more, separated by commas, such as 0,1000")
+    return offsets
+
+
 def measure_cell(args, pool, paths, bounds, n, m, budget, force):
-    """One row: both starts (and the control rerun) on every instance of cell n x m with this search budget."""
+    """One row: both starts (and the control rerun) on every instance of cell n x m with this search budget,
+    once per seed offset. Costs are (seeds, instances) arrays; the difference is averaged over the seeds
+    per instance first, so its standard error is over the instances, which the seeds share."""
     methods = (None, args.agent, None) if args.control else (None, args.agent)
-    jobs = [(p, i + args.seed_offset, method) for i, p in enumerate(paths) for method in methods]
+    jobs = [(p, i + offset, method) for offset in args.seed_offsets for i, p in enumerate(paths) for method in methods]
     results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, budget, j[2], force, args.samples), jobs))
     for (path, i, method), (cost, _, code, why) in zip(jobs, results):
         if cost is None:
             fail(f"{method or 'kmeans'} on {path} with --refine {budget} failed (exit {code}): {why}")
     step = len(methods)
-    kmeans = np.array([r[0] for r in results[0::step]])
-    agent = np.array([r[0] for r in results[1::step]])
+    shape = (len(args.seed_offsets), len(paths))
+    cost_of = lambda start: np.array([r[0] for r in results[start::step]]).reshape(shape)
+    ms_of = lambda start: 1e3 * float(np.mean([r[1] for r in results[start::step]]))
+    kmeans, agent = cost_of(0), cost_of(1)
     bound = np.array(bounds)
     diff = 100.0 * (agent - kmeans) / kmeans
     at_bound = lambda c: int(np.sum(c <= bound * (1.0 + 1e-9)))
     row = {"waypoints": n, "robots": m, "refine": budget, "outside_training": force, "instances": args.instances,
-           "seed_offset": args.seed_offset,
+           "seed_offsets": args.seed_offsets,
            "kmeans_refine": float(kmeans.mean()), "agent_refine": float(agent.mean()),
-           "kmeans_ms": 1e3 * float(np.mean([r[1] for r in results[0::step]])),
-           "agent_ms": 1e3 * float(np.mean([r[1] for r in results[1::step]])),
-           "diff_pct": float(diff.mean()), "diff_se_pct": standard_error(diff),
+           "kmeans_ms": ms_of(0), "agent_ms": ms_of(1),
+           "diff_pct": float(diff.mean()), "diff_se_pct": standard_error(diff.mean(axis=0)),
+           "seed_diff_pct": [float(d) for d in diff.mean(axis=1)],
            "agent_better": int(np.sum(agent < kmeans)), "agent_worse": int(np.sum(agent > kmeans)),
            "kmeans_at_bound": at_bound(kmeans), "agent_at_bound": at_bound(agent),
            "target_met": bool(agent.mean() <= kmeans.mean())}
     if args.control:
-        rerun = np.array([r[0] for r in results[2::step]])
+        rerun = cost_of(2)
         noise = 100.0 * (rerun - kmeans) / kmeans
-        row.update({"rerun_diff_pct": float(noise.mean()), "rerun_diff_se_pct": standard_error(noise),
+        row.update({"rerun_diff_pct": float(noise.mean()), "rerun_diff_se_pct": standard_error(noise.mean(axis=0)),
                     "rerun_better": int(np.sum(rerun < kmeans)), "rerun_worse": int(np.sum(rerun > kmeans))})
     return row
 
 
 def write_table(args, record, rows, path):
     start = f"best of {args.samples}" if args.samples else "greedy"
-    seeds = f"its index + {args.seed_offset}" if args.seed_offset else "its index"
+    offsets = args.seed_offsets
+    seeds = ("its index" if offsets == [0] else f"its index + {offsets[0]}" if len(offsets) == 1 else
+             f"its index + each of {', '.join(map(str, offsets))} (the difference per instance averaged over the "
+             f"seeds; better / worse and at bound count every solve)")
     lines = [f"# Learned start ({start}) against kmeans start, both + refine {args.refine}, DAN's test set", "",
              f"- command: `{record['command']}`", f"- date: {record['date']}", "",
-             f"Each instance solved once from each start, seeded with {seeds}. Difference: mean ± standard error of "
+             f"Each instance solved from each start, seeded with {seeds}. Difference: mean ± standard error of "
              f"the per-instance (agent − kmeans) / kmeans. At bound: plans of length 2 · max d(depot, x), optimal. "
              f"ms: mean of the plans' own clock (allocation, planning and refine; a fresh process each, so the "
              f"agent's first pass is cold). "
@@ -145,10 +165,11 @@ def write_table(args, record, rows, path):
              "at bound kmeans / agent | ms kmeans / agent |"
              + (" rerun difference | rerun better / worse |" if args.control else "") + " target |",
              "|---|---|---|---|---|---|---|---|---|---|" + ("---|---|" if args.control else "") + "---|"]
+    replicas = f" × {len(offsets)} seeds" if len(offsets) > 1 else ""
     for r in rows:
         mark = "met" if r["target_met"] else "**missed**"
         outside = " [outside training]" if r["outside_training"] else ""
-        lines.append(f"| {r['waypoints']} | {r['robots']}{outside} | {r['refine']} | {r['instances']} | "
+        lines.append(f"| {r['waypoints']} | {r['robots']}{outside} | {r['refine']} | {r['instances']}{replicas} | "
                      f"{r['kmeans_refine']:.4f} | {r['agent_refine']:.4f} | "
                      f"{r['diff_pct']:+.3f} ± {r['diff_se_pct']:.3f} % | "
                      f"{r['agent_better']} / {r['agent_worse']} | {r['kmeans_at_bound']} / {r['agent_at_bound']} | "
@@ -214,8 +235,9 @@ def main():
     parser.add_argument("--instances", type=int, default=500, help="the first N of the 500")
     parser.add_argument("--cells", default=",".join(f"{n}x{m}" for n, m in CELLS))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="solves at once (one core each)")
-    parser.add_argument("--seed-offset", type=int, default=0,
-                        help="seed instance i's search with i + K (0: i, as `mrta bench dan` does)")
+    parser.add_argument("--seed-offsets", default="0",
+                        help="seed instance i's search with i + K, once per K of this comma-separated list "
+                             "(0: i, as `mrta bench dan` does)")
     parser.add_argument("--control", action="store_true", help="also rerun kmeans + refine (the noise yardstick)")
     parser.add_argument("--out", default="bench-results")
     args = parser.parse_args()
@@ -229,8 +251,7 @@ def main():
     budgets = budgets_of(args.refine)
     if args.samples < 0:
         fail(f"--samples {args.samples}: expected 0 (greedy) or more")
-    if args.seed_offset < 0:
-        fail(f"--seed-offset {args.seed_offset}: expected 0 or more")
+    args.seed_offsets = seed_offsets_of(args.seed_offsets)
     if not 1 <= args.instances <= 500:
         fail("--instances must be 1..500")
     if not os.access(args.mrta, os.X_OK):
@@ -260,7 +281,7 @@ def main():
     record = {"command": " ".join(sys.argv),
               "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
               "machine": platform.processor() or platform.machine(), "refine": args.refine, "agent": args.agent,
-              "agent_samples": args.samples, "seed_offset": args.seed_offset, "rows": rows}
+              "agent_samples": args.samples, "seed_offsets": args.seed_offsets, "rows": rows}
     with open(os.path.join(args.out, "dan_refine_pairs.json"), "w") as f:
         json.dump(record, f, indent=2)
     print(write_table(args, record, rows, os.path.join(args.out, "dan_refine_pairs.md")))

@@ -24,7 +24,9 @@ def run_script(*args):
     (["--samples", "-1"], "--samples -1: expected 0 (greedy) or more"),
     (["--refine", "5ms,5ms"], "--refine 5ms,5ms: expected distinct budgets"),
     (["--refine", "5ms,"], "--refine 5ms,: expected distinct budgets"),
-    (["--seed-offset", "-1"], "--seed-offset -1: expected 0 or more"),
+    (["--seed-offsets", "-1"], "--seed-offsets -1: expected distinct integers 0 or more"),
+    (["--seed-offsets", "0,0"], "--seed-offsets 0,0: expected distinct integers"),
+    (["--seed-offsets", "1,x"], "--seed-offsets 1,x: expected distinct integers"),
 ])
 def test_bad_input_exits_2_naming_it(cli, tmp_path, args, message):
     r = run_script(*args, "--out", tmp_path)
@@ -108,24 +110,35 @@ def test_several_budgets_give_a_row_each_and_a_chart(cli, tmp_path):
     assert not (tmp_path / "1" / "dan_refine_pairs.svg").exists()  # one budget: no chart
 
 
-def test_a_seed_offset_seeds_instance_i_with_i_plus_it(cli, tmp_path):
-    # --seed-offset K replicates a run with the search's randomness drawn afresh: instance i's solves are
-    # `mrta solve --seed i+K`. With a round budget the plans are deterministic, so the means must be those solves'.
+def test_seed_offsets_solve_each_instance_once_per_seed_and_pool_them(cli, tmp_path):
+    # --seed-offsets K1,K2 replicates a run with the search's randomness drawn afresh: instance i is solved with
+    # `mrta solve --seed i+K` for each K. With a round budget the plans are deterministic, so the row must pool
+    # exactly those solves, and each seed's mean difference must be what a run with that offset alone gives.
     spec = importlib.util.spec_from_file_location("pairs", SOURCE_DIR / "benchmarks" / "dan_refine_pairs.py")
     pairs = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(pairs)
-    r = run_script("--cells", "50x5", "--instances", 2, "--refine", "2", "--agent", "minmax-depot",
-                   "--seed-offset", 7, "--out", tmp_path / "pairs")
+    common = ["--cells", "50x5", "--instances", 2, "--refine", "2", "--agent", "minmax-depot"]
+    r = run_script(*common, "--seed-offsets", "7,20", "--out", tmp_path / "both")
     assert r.returncode in (0, 1), r.stderr
-    record = json.loads((tmp_path / "pairs" / "dan_refine_pairs.json").read_text())
-    assert record["seed_offset"] == 7 and record["rows"][0]["seed_offset"] == 7
+    record = json.loads((tmp_path / "both" / "dan_refine_pairs.json").read_text())
+    (row,) = record["rows"]
+    assert record["seed_offsets"] == [7, 20] and row["seed_offsets"] == [7, 20]
     kmeans = []
-    for i in range(2):
-        path = tmp_path / f"{i}.csv"
-        pairs.np.savetxt(path, pairs.dan_instance(50, i).astype(pairs.np.float64), delimiter=",", fmt="%.17g")
-        code, out, err = cli("solve", "--instance", path, "--seed", i + 7, "--robots", 5, "--objective", "max",
-                             "--depot", 0, "--refine", 2, "--json", "--allocator", "kmeans")
-        assert code == 0, err
-        kmeans.append(json.loads(out)["cost"])
-    assert record["rows"][0]["kmeans_refine"] == pytest.approx(sum(kmeans) / 2, rel=1e-12)
-    assert "seeded with its index + 7" in (tmp_path / "pairs" / "dan_refine_pairs.md").read_text()
+    for offset in (7, 20):
+        for i in range(2):
+            path = tmp_path / f"{i}.csv"
+            pairs.np.savetxt(path, pairs.dan_instance(50, i).astype(pairs.np.float64), delimiter=",", fmt="%.17g")
+            code, out, err = cli("solve", "--instance", path, "--seed", i + offset, "--robots", 5, "--objective", "max",
+                                 "--depot", 0, "--refine", 2, "--json", "--allocator", "kmeans")
+            assert code == 0, err
+            kmeans.append(json.loads(out)["cost"])
+    assert row["kmeans_refine"] == pytest.approx(sum(kmeans) / 4, rel=1e-12)
+    assert row["agent_better"] + row["agent_worse"] <= 4 and row["kmeans_at_bound"] <= 4
+    for offset, pooled in zip((7, 20), row["seed_diff_pct"]):
+        alone = run_script(*common, "--seed-offsets", offset, "--out", tmp_path / str(offset))
+        assert alone.returncode in (0, 1), alone.stderr
+        (single,) = json.loads((tmp_path / str(offset) / "dan_refine_pairs.json").read_text())["rows"]
+        assert single["diff_pct"] == pytest.approx(pooled, abs=1e-12)
+    assert row["diff_pct"] == pytest.approx(sum(row["seed_diff_pct"]) / 2, abs=1e-12)
+    table = (tmp_path / "both" / "dan_refine_pairs.md").read_text()
+    assert "seeded with its index + each of 7, 20" in table and "| 2 × 2 seeds |" in table
