@@ -1,6 +1,12 @@
-// `mrta generate --random N --seed S [--clustered C [--spread X]] --out FILE.json`
+// `mrta generate --random N --seed S [--clustered C [--spread X] | --family NAME] --out FILE.json`
+// --family writes instance (NAME, N, S) of `mrta bench shift`, so a user can
+// look at, solve or pair up exactly the instances that suite measures.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <iostream>
 
+#include "benchmarks/suite/shift_families.hpp"
 #include "cli/commands.hpp"
 #include "env/error.hpp"
 #include "env/generators.hpp"
@@ -14,6 +20,7 @@ struct GenerateArgs {
   std::uint64_t seed = 0;
   int clusters = 0;
   double spread = ClusteredDef{}.spread;
+  std::string family;
   std::string out;
 };
 }  // namespace
@@ -30,11 +37,16 @@ void add_generate(CLI::App& app) {
   cmd->add_option("--spread", args->spread, "Blob standard deviation per axis (with --clustered)")
       ->needs(clustered)
       ->capture_default_str();
+  cmd->add_option("--family", args->family,
+                  "Draw instance (family, N, seed) of `mrta bench shift` instead, waypoint 0 its shared depot: " +
+                      fmt::format("{}", fmt::join(bench::shift_family_names(), ", ")))
+      ->excludes(clustered);
   cmd->add_option("--out", args->out, "Output file (.json)")->required();
   cmd->callback([args] {
-    const Instance instance = args->clusters > 0
-                                  ? clustered_instance(args->waypoints, args->seed, {args->clusters, args->spread})
-                                  : uniform_instance(args->waypoints, args->seed);
+    const Instance instance =
+        !args->family.empty() ? bench::shift_instance(args->family, args->waypoints, args->seed)
+        : args->clusters > 0  ? clustered_instance(args->waypoints, args->seed, {args->clusters, args->spread})
+                              : uniform_instance(args->waypoints, args->seed);
     save_json(instance, args->out);
     std::cout << "wrote " << args->out << " (" << instance.name << ", " << instance.size() << " waypoints)\n";
   });

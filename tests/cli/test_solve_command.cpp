@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "benchmarks/suite/shift_families.hpp"
+#include "env/loaders.hpp"
 #include "test_support.hpp"
 
 namespace mrta {
@@ -96,6 +98,24 @@ TEST(SolveCommand, GeneratedFileSolvesLikeTheRandomInstance) {
   const auto refile = nlohmann::json::parse(
       run_cli("solve --instance '" + file.string() + "' --robots 3 --seed 3 --json").out);
   EXPECT_EQ(refile["cost"], same_seed["cost"]);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SolveCommand, GenerateFamilyWritesTheShiftSuitesInstance) {
+  const auto dir = test::scratch_dir("generate-family");
+  const auto file = dir / "ring.json";
+  const auto r = run_cli("generate --random 30 --seed 4 --family ring --out '" + file.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Instance written = load_json(file), drawn = bench::shift_instance("ring", 30, 4);
+  ASSERT_EQ(written.size(), 30);
+  EXPECT_EQ(written.name, "ring-n30-s4");
+  EXPECT_TRUE(written.waypoints == drawn.waypoints);  // exactly: the JSON round-trips doubles
+  const auto bad = dir / "bad.json";
+  expect_bad_input("generate --random 30 --family rings --out '" + bad.string() + "'", "unknown instance family 'rings'");
+  expect_bad_input("generate --random 1 --family ring --out '" + bad.string() + "'", "got n = 1");
+  expect_bad_input("generate --random 30 --family ring --clustered 3 --out '" + bad.string() + "'",
+                   "--clustered excludes --family");
+  EXPECT_FALSE(std::filesystem::exists(bad));
   std::filesystem::remove_all(dir);
 }
 
