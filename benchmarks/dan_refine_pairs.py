@@ -4,52 +4,31 @@ test set, instance by instance (docs/benchmarks.md, issue 10's refine target).
 
 For each cell n x m of DAN's Table 1 and each instance i of its 500 (drawn as
 DAN's test.py draws them: numpy.random.seed(i), the depot np.random.rand(1, 1, 2),
-then np.random.rand(1, n - 1, 2), stored as float32), solves
-`mrta solve --instance FILE --seed i --robots m --objective max --depot 0 --refine BUDGET`
-once with `--allocator kmeans` and once with `--agent AGENT` (greedily, or
-from the best of `--samples S` of its samples, sampled before the refine's
-clock starts), and
-reports per cell both means, the paired difference (mean and standard error of
-the per-instance % difference), how many instances each start ends better on,
-and how many plans reach the lower bound 2 · max_x d(depot, x) (no tour that
-visits the farthest waypoint is shorter, so such a plan is optimal).
-A cell the model was not trained for is run with --force and marked.
-With --seed-offsets K1,K2,... each instance i is solved once per offset, its
+then np.random.rand(1, n - 1, 2), stored as float32), solves it from kmeans'
+plan and from the agent's, both refined with the same search budget and seed,
+and compares them instance by instance (benchmarks/refine_pairs.py says how).
+With --seed-offsets K1,K2,... each instance is solved once per offset, its
 search seeded with i + K: the same instances, independent draws of the
 search's randomness (one seed replicates a difference it may owe to chance).
-The difference is then averaged over the seeds instance by instance, its
-standard error taken over the instances, and each seed's mean is listed.
-With --control, kmeans + refine runs a second time: a time budget stops the
-search wherever the clock says, so the rerun's difference to the first run is
-the yardstick for how much of the agent's difference is the clock's.
 
-Writes OUT/dan_refine_pairs.json and OUT/dan_refine_pairs.md and prints the
-table; exits 1 if the agent's mean is above kmeans' in a cell, 2 on bad input
-or a failed solve.
+Writes OUT/dan_refine_pairs.json and OUT/dan_refine_pairs.md (and, with several
+budgets, OUT/dan_refine_pairs.svg) and prints the table; exits 1 if the agent's
+mean is above kmeans' in a row, 2 on bad input or a failed solve.
 
   benchmarks/dan_refine_pairs.py --mrta build/mrta --agent minmax-depot --out benchmarks/results
 """
 import argparse
-import datetime
-import json
-import math
 import os
-import platform
-import subprocess
 import sys
 import tempfile
-import time
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # refine_pairs, also when imported from elsewhere
+import refine_pairs  # noqa: E402
+from refine_pairs import fail  # noqa: E402
+
 CELLS = [(50, 5), (50, 10), (100, 5), (100, 10), (200, 10), (200, 20)]
-
-
-def fail(message):
-    """Bad input or a failed solve: the message on stderr and exit 2 (1 is a missed target)."""
-    print(f"dan_refine_pairs: {message}", file=sys.stderr)
-    sys.exit(2)
 
 
 def dan_instance(n, i):
@@ -60,186 +39,19 @@ def dan_instance(n, i):
     return np.concatenate([depot, targets], axis=1)[0].astype(np.float32)
 
 
-def solve(mrta, path, seed, robots, budget, method, force, samples=0):
-    """(cost, seconds, 0, "") of one `mrta solve --json`, or (None, None, exit code, stderr) if it failed.
-    seconds: the plan's own clock (allocation, planning and refine; not loading the model or the instance)."""
-    command = [mrta, "solve", "--instance", path, "--seed", str(seed), "--robots", str(robots), "--objective", "max",
-               "--depot", "0", "--refine", budget, "--json"]
-    if method is None:
-        command += ["--allocator", "kmeans"]
-    else:
-        command += ["--agent", method] + (["--force"] if force else []) + (["--samples", str(samples)] if samples else [])
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode != 0:
-        return None, None, done.returncode, done.stderr.strip()
-    plan = json.loads(done.stdout)
-    return plan["cost"], plan["seconds"], 0, ""
-
-
-def standard_error(values):
-    """Of the mean; 0 for a single value (nothing to spread)."""
-    return float(values.std(ddof=1) / math.sqrt(len(values))) if len(values) > 1 else 0.0
-
-
-def needs_force(mrta, agent, folder, robots):
-    """Whether the model refuses K = robots without --force (exit 2: outside its training record)."""
-    path = os.path.join(folder, "probe.csv")
-    np.savetxt(path, dan_instance(50, 0).astype(np.float64), delimiter=",", fmt="%.17g")
-    cost, _, code, why = solve(mrta, path, 0, robots, "1", agent, False)
-    if cost is not None:
-        return False
-    if code != 2:
-        fail(f"{agent} on K={robots} failed: {why}")
-    return True
-
-
-def budgets_of(text):
-    """The comma-separated --refine budgets; each is checked by mrta itself on its first solve."""
-    budgets = [b.strip() for b in text.split(",")]
-    if not all(budgets) or len(set(budgets)) != len(budgets):
-        fail(f"--refine {text}: expected distinct budgets separated by commas, such as 5ms,50ms")
-    return budgets
-
-
-def seed_offsets_of(text):
-    """The comma-separated --seed-offsets: distinct integers, 0 or more."""
-    try:
-        offsets = [int(o) for o in text.split(",")]
-    except ValueError:
-        offsets = []
-    if not offsets or min(offsets) < 0 or len(set(offsets)) != len(offsets):
-        fail(f"--seed-offsets {text}: expected distinct integers 0 or more, separated by commas, such as 0,1000")
-    return offsets
-
-
-def measure_cell(args, pool, paths, bounds, n, m, budget, force):
-    """One row: both starts (and the control rerun) on every instance of cell n x m with this search budget,
-    once per seed offset. Costs are (seeds, instances) arrays; the difference is averaged over the seeds
-    per instance first, so its standard error is over the instances, which the seeds share."""
-    methods = (None, args.agent, None) if args.control else (None, args.agent)
-    jobs = [(p, i + offset, method) for offset in args.seed_offsets for i, p in enumerate(paths) for method in methods]
-    results = list(pool.map(lambda j: solve(args.mrta, j[0], j[1], m, budget, j[2], force, args.samples), jobs))
-    for (path, i, method), (cost, _, code, why) in zip(jobs, results):
-        if cost is None:
-            fail(f"{method or 'kmeans'} on {path} with --refine {budget} failed (exit {code}): {why}")
-    step = len(methods)
-    shape = (len(args.seed_offsets), len(paths))
-    cost_of = lambda start: np.array([r[0] for r in results[start::step]]).reshape(shape)
-    ms_of = lambda start: 1e3 * float(np.mean([r[1] for r in results[start::step]]))
-    kmeans, agent = cost_of(0), cost_of(1)
-    bound = np.array(bounds)
-    diff = 100.0 * (agent - kmeans) / kmeans
-    at_bound = lambda c: int(np.sum(c <= bound * (1.0 + 1e-9)))
-    row = {"waypoints": n, "robots": m, "refine": budget, "outside_training": force, "instances": args.instances,
-           "seed_offsets": args.seed_offsets,
-           "kmeans_refine": float(kmeans.mean()), "agent_refine": float(agent.mean()),
-           "kmeans_ms": ms_of(0), "agent_ms": ms_of(1),
-           "diff_pct": float(diff.mean()), "diff_se_pct": standard_error(diff.mean(axis=0)),
-           "seed_diff_pct": [float(d) for d in diff.mean(axis=1)],
-           "agent_better": int(np.sum(agent < kmeans)), "agent_worse": int(np.sum(agent > kmeans)),
-           "kmeans_at_bound": at_bound(kmeans), "agent_at_bound": at_bound(agent),
-           "target_met": bool(agent.mean() <= kmeans.mean())}
-    if args.control:
-        rerun = cost_of(2)
-        noise = 100.0 * (rerun - kmeans) / kmeans
-        row.update({"rerun_diff_pct": float(noise.mean()), "rerun_diff_se_pct": standard_error(noise.mean(axis=0)),
-                    "rerun_better": int(np.sum(rerun < kmeans)), "rerun_worse": int(np.sum(rerun > kmeans))})
-    return row
-
-
-def write_table(args, record, rows, path):
-    start = f"best of {args.samples}" if args.samples else "greedy"
-    offsets = args.seed_offsets
-    seeds = ("its index" if offsets == [0] else f"its index + {offsets[0]}" if len(offsets) == 1 else
-             f"its index + each of {', '.join(map(str, offsets))} (the difference per instance averaged over the "
-             f"seeds; better / worse and at bound count every solve)")
-    lines = [f"# Learned start ({start}) against kmeans start, both + refine {args.refine}, DAN's test set", "",
-             f"- command: `{record['command']}`", f"- date: {record['date']}", "",
-             f"Each instance solved from each start, seeded with {seeds}. Difference: mean ± standard error of "
-             f"the per-instance (agent − kmeans) / kmeans. At bound: plans of length 2 · max d(depot, x), optimal. "
-             f"ms: mean of the plans' own clock (allocation, planning and refine; a fresh process each, so the "
-             f"agent's first pass is cold). "
-             f"{'Rerun: kmeans + refine run again, its difference and better / worse against the first run. ' if args.control else ''}"
-             f"Target: the agent's mean at or below kmeans'.", "",
-             "| n | m | refine | instances | kmeans+refine | agent+refine | difference | agent better / worse | "
-             "at bound kmeans / agent | ms kmeans / agent |"
-             + (" rerun difference | rerun better / worse |" if args.control else "") + " target |",
-             "|---|---|---|---|---|---|---|---|---|---|" + ("---|---|" if args.control else "") + "---|"]
-    replicas = f" × {len(offsets)} seeds" if len(offsets) > 1 else ""
-    for r in rows:
-        mark = "met" if r["target_met"] else "**missed**"
-        outside = " [outside training]" if r["outside_training"] else ""
-        lines.append(f"| {r['waypoints']} | {r['robots']}{outside} | {r['refine']} | {r['instances']}{replicas} | "
-                     f"{r['kmeans_refine']:.4f} | {r['agent_refine']:.4f} | "
-                     f"{r['diff_pct']:+.3f} ± {r['diff_se_pct']:.3f} % | "
-                     f"{r['agent_better']} / {r['agent_worse']} | {r['kmeans_at_bound']} / {r['agent_at_bound']} | "
-                     f"{r['kmeans_ms']:.1f} / {r['agent_ms']:.1f} | "
-                     + (f"{r['rerun_diff_pct']:+.3f} ± {r['rerun_diff_se_pct']:.3f} % | {r['rerun_better']} / {r['rerun_worse']} | "
-                        if args.control else "") + f"{mark} |")
-    text = "\n".join(lines) + "\n"
-    with open(path, "w") as f:
-        f.write(text)
-    return text
-
-
-def write_chart(rows, budgets, path):
-    """SVG: per cell, the difference (agent − kmeans, %) against the search budget, ± one standard error.
-    Below the zero line the learned start ends better."""
-    cells = list(dict.fromkeys((r["waypoints"], r["robots"]) for r in rows))
-    colours = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#a6761d"]
-    low = min(min(r["diff_pct"] - r["diff_se_pct"] for r in rows), 0.0)
-    high = max(max(r["diff_pct"] + r["diff_se_pct"] for r in rows), 0.0)
-    pad = 0.05 * (high - low or 1.0)
-    low, high = low - pad, high + pad
-    left, top, width, height = 80, 40, 520, 300
-    x = lambda b: left + width * (budgets.index(b) + 0.5) / len(budgets)
-    y = lambda v: top + height * (high - v) / (high - low)
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{left + width + 150}" height="{top + height + 60}" '
-           f'font-family="sans-serif" font-size="12">',
-           f'<rect width="100%" height="100%" fill="white"/>',
-           f'<text x="{left}" y="20" font-size="14">Learned start − kmeans start, both + refine, DAN\'s test set '
-           f'(% per instance, mean ± SE)</text>',
-           f'<rect x="{left}" y="{top}" width="{width}" height="{height}" fill="none" stroke="#888"/>',
-           f'<line x1="{left}" x2="{left + width}" y1="{y(0):.1f}" y2="{y(0):.1f}" stroke="black"/>']
-    for i in range(5):
-        v = low + (high - low) * i / 4
-        out.append(f'<text x="{left - 6}" y="{y(v) + 4:.1f}" text-anchor="end">{v:+.2f} %</text>')
-    for b in budgets:
-        out.append(f'<text x="{x(b):.1f}" y="{top + height + 18}" text-anchor="middle">{b}</text>')
-    out.append(f'<text x="{left + width / 2}" y="{top + height + 40}" text-anchor="middle">refine budget '
-               f'(below the line the learned start ends better)</text>')
-    for c, (n, m) in enumerate(cells):
-        colour = colours[c % len(colours)]
-        mine = [r for r in rows if (r["waypoints"], r["robots"]) == (n, m)]
-        nudge = 4 * (c - (len(cells) - 1) / 2)  # each cell a little aside, so the error bars do not hide each other
-        points = " ".join(f"{x(r['refine']) + nudge:.1f},{y(r['diff_pct']):.1f}" for r in mine)
-        out.append(f'<polyline points="{points}" fill="none" stroke="{colour}" stroke-width="2"/>')
-        for r in mine:
-            px = x(r["refine"]) + nudge
-            out.append(f'<line x1="{px:.1f}" x2="{px:.1f}" y1="{y(r["diff_pct"] - r["diff_se_pct"]):.1f}" '
-                       f'y2="{y(r["diff_pct"] + r["diff_se_pct"]):.1f}" stroke="{colour}"/>')
-            out.append(f'<circle cx="{px:.1f}" cy="{y(r["diff_pct"]):.1f}" r="2.5" fill="{colour}"/>')
-        out.append(f'<text x="{left + width + 12}" y="{top + 16 + 18 * c}" fill="{colour}">n={n}, m={m}</text>')
-    out.append("</svg>")
-    with open(path, "w") as f:
-        f.write("\n".join(out) + "\n")
+def write_instance(folder, n, i, name=None):
+    """The file (FOLDER/NAME, by default n-i.csv) of DAN's instance i with n waypoints, and its points."""
+    points = dan_instance(n, i)
+    path = os.path.join(folder, name or f"{n}-{i}.csv")
+    np.savetxt(path, points.astype(np.float64), delimiter=",", fmt="%.17g")  # the float32 exactly
+    return path, points
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--mrta", default="build/mrta")
-    parser.add_argument("--agent", default="minmax-depot")
-    parser.add_argument("--refine", default="50ms",
-                        help="search budget of both rows; several, comma-separated (5ms,50ms), give a row each and a chart")
-    parser.add_argument("--samples", type=int, default=0, help="the agent starts from its best of S samples (0: greedy)")
+    refine_pairs.add_arguments(parser)
     parser.add_argument("--instances", type=int, default=500, help="the first N of the 500")
     parser.add_argument("--cells", default=",".join(f"{n}x{m}" for n, m in CELLS))
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="solves at once (one core each)")
-    parser.add_argument("--seed-offsets", default="0",
-                        help="seed instance i's search with i + K, once per K of this comma-separated list "
-                             "(0: i, as `mrta bench dan` does)")
-    parser.add_argument("--control", action="store_true", help="also rerun kmeans + refine (the noise yardstick)")
-    parser.add_argument("--out", default="bench-results")
     args = parser.parse_args()
     known = ", ".join(f"{n}x{m}" for n, m in CELLS)
     try:
@@ -248,46 +60,20 @@ def main():
         fail(f"--cells {args.cells}: expected n x m cells such as 50x5,200x20")
     if any(cell not in CELLS for cell in cells):
         fail(f"--cells {args.cells}: not all cells of DAN's Table 1 ({known})")
-    budgets = budgets_of(args.refine)
-    if args.samples < 0:
-        fail(f"--samples {args.samples}: expected 0 (greedy) or more")
-    args.seed_offsets = seed_offsets_of(args.seed_offsets)
+    budgets = refine_pairs.check_arguments(args)
     if not 1 <= args.instances <= 500:
         fail("--instances must be 1..500")
-    if not os.access(args.mrta, os.X_OK):
-        fail(f"--mrta {args.mrta}: no such program (build it first)")
-    rows = []
-    began = time.monotonic()
-    with tempfile.TemporaryDirectory() as folder, ThreadPoolExecutor(args.jobs) as pool:
+    with tempfile.TemporaryDirectory() as folder:
+        probe, _ = write_instance(folder, 50, 0, "probe.csv")
+        measured = []
         for n, m in cells:
-            force = needs_force(args.mrta, args.agent, folder, m)
-            paths, bounds = [], []
-            for i in range(args.instances):
-                points = dan_instance(n, i)
-                path = os.path.join(folder, f"{n}-{i}.csv")
-                np.savetxt(path, points.astype(np.float64), delimiter=",", fmt="%.17g")  # the float32 exactly
-                paths.append(path)
-                bounds.append(2.0 * float(np.max(np.linalg.norm(points[1:].astype(np.float64) - points[0], axis=1))))
-            for budget in budgets:
-                rows.append(measure_cell(args, pool, paths, bounds, n, m, budget, force))
-                if sys.stderr.isatty():
-                    done, total = len(rows), len(cells) * len(budgets)
-                    elapsed = time.monotonic() - began
-                    eta = elapsed / done * (total - done)
-                    print(f"\r{done}/{total} cells x budgets, {elapsed:.0f} s, ETA {eta:.0f} s", end="", file=sys.stderr)
-    if sys.stderr.isatty():
-        print(file=sys.stderr)
-    os.makedirs(args.out, exist_ok=True)
-    record = {"command": " ".join(sys.argv),
-              "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-              "machine": platform.processor() or platform.machine(), "refine": args.refine, "agent": args.agent,
-              "agent_samples": args.samples, "seed_offsets": args.seed_offsets, "rows": rows}
-    with open(os.path.join(args.out, "dan_refine_pairs.json"), "w") as f:
-        json.dump(record, f, indent=2)
-    print(write_table(args, record, rows, os.path.join(args.out, "dan_refine_pairs.md")))
-    if len(budgets) > 1:
-        write_chart(rows, budgets, os.path.join(args.out, "dan_refine_pairs.svg"))
-    return 0 if all(r["target_met"] for r in rows) else 1
+            files = [write_instance(folder, n, i) for i in range(args.instances)]
+            measured.append(({"waypoints": n, "robots": m}, [path for path, _ in files],
+                             [refine_pairs.depot_bound(points) for _, points in files], probe))
+        panels = lambda rows: [("", [(f"n={n}, m={m}", [r for r in rows if (r["waypoints"], r["robots"]) == (n, m)])
+                                     for n, m in cells])]
+        return refine_pairs.run(args, measured, budgets, "dan_refine_pairs", "DAN's test set",
+                                [("n", "waypoints"), ("m", "robots")], panels)
 
 
 if __name__ == "__main__":
