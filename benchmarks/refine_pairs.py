@@ -201,9 +201,9 @@ def write_table(args, record, rows, path, title, columns):
     return text
 
 
-def chart_panel(out, panel_title, series, budgets, left, low, high):
-    """One panel at x = left: per series (label, rows), the difference against the budget, ± one standard error."""
-    top, width, height = 40, 520, 300
+def chart_panel(out, panel_title, series, budgets, top, low, high):
+    """One panel at y = top: per series (label, rows), the difference against the budget, ± one standard error."""
+    left, width, height = 80, 520, 300
     x = lambda b: left + width * (budgets.index(b) + 0.5) / len(budgets)
     y = lambda v: top + height * (high - v) / (high - low)
     out += [f'<text x="{left}" y="{top - 8}">{panel_title}</text>',
@@ -230,20 +230,20 @@ def chart_panel(out, panel_title, series, budgets, left, low, high):
 
 
 def write_chart(panels, budgets, path, title):
-    """SVG: panels side by side, each (title, [(label, rows)]), sharing one scale of the difference
+    """SVG: panels one above the other, each (title, [(label, rows)]), sharing one scale of the difference
     (agent − kmeans, %) against the search budget. Below the zero line the learned start ends better."""
     every = [r for _, series in panels for _, rows in series for r in rows]
     low = min(min(r["diff_pct"] - r["diff_se_pct"] for r in every), 0.0)
     high = max(max(r["diff_pct"] + r["diff_se_pct"] for r in every), 0.0)
     pad = 0.05 * (high - low or 1.0)
-    stride = 80 + 520 + 150
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{stride * len(panels)}" height="400" '
+    stride = 360  # a panel's 300 and its axis labels
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="750" height="{60 + stride * len(panels)}" '
            f'font-family="sans-serif" font-size="12">',
            '<rect width="100%" height="100%" fill="white"/>',
-           f'<text x="80" y="16" font-size="14">Learned start − kmeans start, both + refine, {title} '
-           f'(% per instance, mean ± SE)</text>']
+           f'<text x="80" y="18" font-size="14">Learned start − kmeans start, both + refine, {title}</text>',
+           '<text x="80" y="34">% per instance, mean ± one standard error</text>']
     for p, (panel_title, series) in enumerate(panels):
-        chart_panel(out, panel_title, series, budgets, 80 + stride * p, low - pad, high + pad)
+        chart_panel(out, panel_title, series, budgets, 60 + stride * p, low - pad, high + pad)
     out.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")
