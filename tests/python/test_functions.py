@@ -75,6 +75,19 @@ def test_generate_is_numpy_exact_and_instances_load(tmp_path):
     assert loaded.name == inst.name
 
 
+def test_generate_family_is_the_shift_suites_instance(cli, tmp_path):
+    # The same instance as `mrta generate --family`, bit for bit; bad names and mixed options are mrta.Error.
+    inst = mrta.generate(40, seed=5, family="aisles")
+    code, _, err = cli("generate", "--random", 40, "--seed", 5, "--family", "aisles", "--out", tmp_path / "a.json")
+    assert code == 0, err
+    np.testing.assert_array_equal(inst.waypoints, mrta.load_instance(tmp_path / "a.json").waypoints)
+    assert inst.name == "aisles-n40-s5"
+    with pytest.raises(ValueError, match="unknown instance family 'aisle'"):
+        mrta.generate(40, family="aisle")
+    with pytest.raises(ValueError, match="give one of them, not both"):
+        mrta.generate(40, family="ring", clusters=3)
+
+
 def test_registries_list_what_the_cli_lists(cli):
     for command, listing in (("planners", mrta.planners()), ("allocators", mrta.allocators())):
         _, out, _ = cli(command)
