@@ -4,11 +4,12 @@ Here rather than under tests/benchmarks/ because this is where CTest runs pytest
 (with MRTA_CLI_PATH, the program under test).
 """
 import csv
+import importlib.util
 import json
 
 import pytest
 
-from conftest import run_benchmark_script
+from conftest import SOURCE_DIR, run_benchmark_script
 
 
 def run_script(*args):
@@ -64,3 +65,15 @@ def test_several_budgets_draw_a_panel_per_number_of_robots(cli, tmp_path):
     assert len(rows) == 2 * 2 * 2
     chart = (tmp_path / "shift_refine_pairs.svg").read_text()
     assert chart.count("<polyline") == 4 and "m = 2" in chart and "m = 3" in chart and "aisles" in chart
+
+
+def test_the_families_are_the_suites(cli):
+    # The script's default list must not drift from benchmarks/suite/shift_families.hpp, which `mrta generate
+    # --help` lists after "waypoint 0 its shared depot:".
+    spec = importlib.util.spec_from_file_location("shift_pairs", SOURCE_DIR / "benchmarks" / "shift_refine_pairs.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    code, out, err = cli("generate", "--help")
+    assert code == 0, err
+    listed = " ".join(out.split()).split("waypoint 0 its shared depot: ")[1].split(" --out")[0]
+    assert script.FAMILIES == listed.split(", ")
