@@ -79,15 +79,20 @@ def budgets_of(text):
     return budgets
 
 
+def distinct_integers(option, text, minimum, what, example):
+    """The comma-separated integers of `option`, distinct and each at least `minimum`; else fails naming them."""
+    try:
+        values = [int(v) for v in text.split(",")]
+    except ValueError:
+        values = []
+    if not values or min(values) < minimum or len(set(values)) != len(values):
+        fail(f"{option} {text}: expected distinct {what}, separated by commas, such as {example}")
+    return values
+
+
 def seed_offsets_of(text):
     """The comma-separated --seed-offsets: distinct integers, 0 or more."""
-    try:
-        offsets = [int(o) for o in text.split(",")]
-    except ValueError:
-        offsets = []
-    if not offsets or min(offsets) < 0 or len(set(offsets)) != len(offsets):
-        fail(f"--seed-offsets {text}: expected distinct integers 0 or more, separated by commas, such as 0,1000")
-    return offsets
+    return distinct_integers("--seed-offsets", text, 0, "integers 0 or more", "0,1000")
 
 
 def solve(mrta, path, seed, robots, budget, method, force, samples=0):

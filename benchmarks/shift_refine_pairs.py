@@ -46,17 +46,6 @@ def write_instance(mrta, folder, family, n, i):
         return path, json.load(f)["waypoints"]
 
 
-def positive_list(option, text):
-    """A comma-separated list of distinct positive integers."""
-    try:
-        values = [int(v) for v in text.split(",")]
-    except ValueError:
-        values = []
-    if not values or min(values) < 1 or len(set(values)) != len(values):
-        fail(f"{option} {text}: expected distinct positive integers separated by commas, such as 2,5,10")
-    return values
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     refine_pairs.add_arguments(parser)
@@ -69,7 +58,7 @@ def main():
     unknown = [f for f in families if f not in FAMILIES]
     if unknown or len(set(families)) != len(families):
         fail(f"--families {args.families}: expected distinct names among {', '.join(FAMILIES)}")
-    robots = positive_list("--robots", args.robots)
+    robots = refine_pairs.distinct_integers("--robots", args.robots, 1, "positive integers", "2,5,10")
     if args.waypoints < 2:
         fail(f"--waypoints {args.waypoints}: expected 2 or more (the depot and a target)")
     if not 1 <= args.instances <= 10000:
