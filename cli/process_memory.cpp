@@ -13,8 +13,10 @@
 namespace mrta::cli {
 
 namespace {
-constexpr std::size_t huge_page = std::size_t{2} << 20;      // x86-64's transparent huge page
-constexpr int reserved_heap = 64 << 20;                       // covers a cold solve's working memory many times
+// A transparent huge page on x86-64 (and on arm64 with 4 KiB pages).
+constexpr std::size_t huge_page = std::size_t{2} << 20;
+// A cold N = 200 plan's whole process peaks at 19 MB (docs/benchmarks.md, "Scale").
+constexpr int reserved_heap = 64 << 20;
 constexpr int glibc_default_top_pad = 128 << 10;
 }  // namespace
 

@@ -12,8 +12,8 @@
 //     transparent huge pages (2 MiB a fault instead of 4 KiB), what glibc's
 //     GLIBC_TUNABLES=glibc.malloc.hugetlb=1 does, which a program cannot set
 //     for itself. Only address space is reserved: memory is used as touched.
-// MRTA_HUGE_PAGES=0 in the environment turns the advice off (the first point
-// stays). Without glibc, or where malloc does not use the program break (a
+// MRTA_HUGE_PAGES=0 in the environment turns the advice off (freed memory is
+// still kept). Without glibc, or where malloc does not use the program break (a
 // sanitizer's allocator), nothing is advised.
 #pragma once
 
