@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""What one `mrta solve` costs from a cold process, with the program's huge-page advice off and on (docs/benchmarks.md, "Scale").
+"""What one `mrta solve` costs from a cold process, with the program's huge-page advice off and on.
+
+docs/benchmarks.md, "Memory: the cold process".
 
 A fleet that asks mrta for one plan at a time runs a fresh process each time,
 so every page of working memory is touched for the first time, which costs
@@ -13,8 +15,9 @@ For each cell N x K, and for the agent and for kmeans, this runs R times
 with MRTA_HUGE_PAGES=0 and then without it. From the plan's JSON it reads the
 plan's own clock ("seconds": allocation, planning, refine) and its cost, from
 time the process's minor page faults and maximum resident set size; wall is
-the whole command on the script's clock (time's own is in 10 ms steps). Medians over the repetitions. The advice must not change the plan:
-a cell whose cost differs between the two is an error (exit 1). Writes
+the whole command on the script's clock (time's own is in 10 ms steps).
+Medians over the repetitions. The advice must not change the plan: a cell
+whose cost differs between the two is an error (exit 1). Writes
 OUT/cold_start.json and OUT/cold_start.md and prints the table; exits 2 on
 bad input or a failed solve.
 

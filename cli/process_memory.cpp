@@ -15,7 +15,7 @@ namespace mrta::cli {
 namespace {
 // A transparent huge page on x86-64 (and on arm64 with 4 KiB pages).
 constexpr std::size_t huge_page = std::size_t{2} << 20;
-// A cold N = 200 plan's whole process peaks at 19 MB (docs/benchmarks.md, "Scale").
+// A cold N = 200 plan's whole process peaks at 19 MB (docs/benchmarks.md, "Memory: the cold process").
 constexpr int reserved_heap = 64 << 20;
 constexpr int glibc_default_top_pad = 128 << 10;
 }  // namespace

@@ -4,7 +4,7 @@
 // A run of mrta is one process that allocates the same working memory over
 // and over (a network's activations, a search's tours), and on a virtual
 // machine every first touch of a 4 KiB page is dear (8-12 µs measured here,
-// docs/benchmarks.md, "Scale"). So:
+// docs/benchmarks.md, "Memory: the cold process"). So:
 //   - blocks up to 32 MiB come from the heap, not from fresh mappings that
 //     glibc would unmap again on free, and up to 256 MiB of freed heap is kept
 //     for reuse;
