@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "cli/process_memory.hpp"
@@ -21,6 +20,7 @@
 
 namespace mrta::cli {
 
+#if !defined(MRTA_OWN_MALLOC) && defined(__GLIBC__)
 namespace {
 // Bytes of this process's mappings that carry madvise(MADV_HUGEPAGE) ("hg" in smaps' VmFlags).
 std::size_t advised_bytes() {
@@ -39,6 +39,7 @@ std::size_t advised_bytes() {
   return total;
 }
 }  // namespace
+#endif
 
 TEST(ProcessMemory, AdvisesTheReservedHeapAsHugePagesUnlessTurnedOff) {
 #if defined(MRTA_OWN_MALLOC) || !defined(__GLIBC__)
