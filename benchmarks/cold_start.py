@@ -17,7 +17,8 @@ plan's own clock ("seconds": allocation, planning, refine) and its cost, from
 time the process's minor page faults and maximum resident set size; wall is
 the whole command on the script's clock (time's own is in 10 ms steps).
 Medians over the repetitions. The advice must not change the plan: a cell
-whose cost differs between the two is an error (exit 1). Writes
+whose plans (the JSON but "seconds") differ between any two of its runs, off
+or on, is an error (exit 1). Writes
 OUT/cold_start.json and OUT/cold_start.md and prints the table; exits 2 on
 bad input or a failed solve.
 
@@ -74,7 +75,8 @@ def solve_once(mrta, n, robots, method, advice):
     if done.returncode != 0:
         fail(f"`{' '.join(command[2:])}` failed: {done.stderr.strip().splitlines()[-1] if done.stderr else ''}")
     plan = json.loads(done.stdout)
-    return {"plan_ms": 1000.0 * plan["seconds"], "cost": plan["cost"],
+    seconds = plan.pop("seconds")
+    return {"plan_ms": 1000.0 * seconds, "cost": plan["cost"], "plan": plan,
             "faults": int(time_field(done.stderr, "Minor (reclaiming a frame) page faults")),
             "wall_ms": wall_ms,
             "rss_mb": int(time_field(done.stderr, "Maximum resident set size (kbytes)")) / 1024.0}
@@ -82,12 +84,15 @@ def solve_once(mrta, n, robots, method, advice):
 
 def measure(mrta, n, robots, method, repetitions):
     row = {"n": n, "robots": robots, "method": method}
+    plans = []
     for advice, key in ((False, "off"), (True, "on")):
         runs = [solve_once(mrta, n, robots, method, advice) for _ in range(repetitions)]
+        plans += [r.pop("plan") for r in runs]
         row[key] = {field: statistics.median(r[field] for r in runs) for field in ("plan_ms", "faults", "wall_ms",
                                                                                   "rss_mb")}
         row[key]["cost"] = runs[0]["cost"]
         row[key]["runs"] = runs
+    row["same_plan"] = all(plan == plans[0] for plan in plans)
     return row
 
 
@@ -109,7 +114,7 @@ def main():
 
     rows = [measure(options.mrta, n, k, method, options.repetitions) for n, k in cells
             for method in (options.agent, "kmeans")]
-    changed = [row for row in rows if row["off"]["cost"] != row["on"]["cost"]]
+    changed = [row for row in rows if not row["same_plan"]]
 
     os.makedirs(options.out, exist_ok=True)
     command = f"benchmarks/cold_start.py --cells {options.cells} --agent {options.agent} " \

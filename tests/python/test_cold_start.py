@@ -35,6 +35,9 @@ def test_a_failed_solve_exits_2_naming_it(cli, tmp_path):
     r = run_script("--cells", "30x3", "--agent", "no-such-model", "--repetitions", 1, "--out", tmp_path)
     assert r.returncode == 2 and "failed" in r.stderr and "no-such-model" in r.stderr, r.stderr
     assert not any(tmp_path.iterdir())
+    r = run_script("--cells", "30x3", "--mrta", tmp_path / "no-mrta", "--out", tmp_path)
+    assert r.returncode == 2 and f"--mrta {tmp_path / 'no-mrta'}: no such program" in r.stderr, r.stderr
+    assert not any(tmp_path.iterdir())
 
 
 def test_the_advice_leaves_every_plan_as_it_was(cli, tmp_path):
@@ -50,6 +53,6 @@ def test_the_advice_leaves_every_plan_as_it_was(cli, tmp_path):
             assert len(row[mode]["runs"]) == 2
             assert all(run["cost"] == row[mode]["cost"] for run in row[mode]["runs"])  # a seeded solve repeats
             assert row[mode]["faults"] > 0 and row[mode]["plan_ms"] > 0 and row[mode]["rss_mb"] > 0
-        assert row["off"]["cost"] == row["on"]["cost"]
+        assert row["same_plan"] and row["off"]["cost"] == row["on"]["cost"]
     table = (tmp_path / "cold_start.md").read_text()
     assert "| 60 | 5 | kmeans |" in table and table.count("| yes |") == 4
